@@ -1,0 +1,122 @@
+// Settled bed in a box, as the LIGGGHTS peer deck shared/peers/liggghts/bench_box.in:
+// N spheres of 2 mm radius with the paper's baking-soda parameters settle in a square box with
+// five walls, then a fixed number of steps at dt = 1e-5 s is timed for each thread count.
+//
+//   dem_box_bench [N=20000] [timed_steps=5000] [threads=1,2] [settle_s=0.4] [skin_m=0.001]
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dem/RandomFill.h"
+#include "dem/Simulation.h"
+
+using namespace plowshare::dem;
+
+namespace {
+
+double resident_megabytes() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
+  return 0.0;
+}
+
+std::vector<int> parse_threads(const char* s) {
+  std::vector<int> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(std::atoi(item.c_str()));
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t n = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 20000;
+  const std::uint64_t timed_steps = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 5000;
+  const std::vector<int> thread_counts = parse_threads(argc > 3 ? argv[3] : "1,2");
+  const double settle_s = argc > 4 ? std::atof(argv[4]) : 0.4;
+  const double skin_m = argc > 5 ? std::atof(argv[5]) : 0.001;
+
+  const double r = 0.002;
+  const double d = 2 * r;
+  const double vp = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double side = std::ceil(std::cbrt(3.0 * n * vp / 0.6) / d) * d;
+  const double fill_height = n * vp / (0.25 * side * side);
+
+  Material soda{"baking_soda", 5.2e5, 0.3, 2200.0, 0.5, 0.77, 0.3};
+  SimulationSettings s;
+  s.materials = {soda};
+  s.wall_pairs = {PairProperties{0, 0, 0.5, 0.37, 0.3}};
+  WallSettings box;
+  box.name = "box";
+  box.shape = WallShape::box;
+  box.min_m = {0, 0, 0};
+  box.max_m = {side, side, 4 * fill_height};
+  box.open_faces[5] = true;
+  s.walls = {box};
+  RandomFillSettings f;
+  f.region.min_m = {0, 0, 0};
+  f.region.max_m = {side, side, fill_height};
+  f.min_radius_m = r;
+  f.max_radius_m = r;
+  f.target_count = n;
+  f.min_gap_m = 0.05 * d;
+  f.seed = 12345;
+  auto fill = random_fill(f);
+  if (!fill) {
+    std::fprintf(stderr, "fill: %s\n", fill.error().c_str());
+    return 1;
+  }
+  s.particles = fill.value();
+  s.time_step_s = 5e-5;
+  s.skin_m = skin_m;
+  s.threads = omp_get_max_threads();
+  auto created = Simulation::create(s);
+  if (!created) {
+    std::fprintf(stderr, "create: %s\n", created.error().c_str());
+    return 1;
+  }
+  Simulation sim = std::move(created).value();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.run_steps(std::uint64_t(std::llround(settle_s / 5e-5)));
+  const double settle_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("# box side %.3f m, settled %.2f s of physics in %.1f s wall (%d threads)\n", side,
+              settle_s, settle_wall, sim.threads());
+
+  // Continue at the production step: a fresh engine from the settled state, dt = 1e-5 s.
+  SimulationSettings m = s;
+  m.particles.clear();
+  m.time_step_s = 1e-5;
+  m.expected_min_radius_m = r;
+  m.expected_max_radius_m = r;
+  Simulation timed = std::move(Simulation::create(m)).value();
+  timed.restore_state(sim.particles(), 0, sim.keyed_contacts());
+  std::printf("particles threads steps seconds particle_steps_per_s contacts_per_particle "
+              "engine_bytes_per_particle rss_mb rebuilds pairs_per_particle\n");
+  for (int threads : thread_counts) {
+    timed.set_threads(threads);
+    timed.run_steps(200);
+    const std::size_t rebuilds0 = timed.neighbour_rebuilds();
+    const auto a = std::chrono::steady_clock::now();
+    timed.run_steps(timed_steps);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    const double zpp = 2.0 * double(timed.particle_contacts()) / double(n);
+    std::printf("%zu %d %llu %.3f %.4g %.3f %.0f %.1f %zu %.2f\n", n, threads,
+                (unsigned long long)timed_steps, secs, double(n) * timed_steps / secs, zpp,
+                double(timed.memory_bytes()) / double(n), resident_megabytes(),
+                timed.neighbour_rebuilds() - rebuilds0, double(timed.pair_count()) / double(n));
+    std::fflush(stdout);
+  }
+  return 0;
+}

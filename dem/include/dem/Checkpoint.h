@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+#include "dem/Result.h"
+#include "dem/Simulation.h"
+
+namespace plowshare::dem {
+
+// Binary checkpoint of the complete dynamic state: every particle field (forces included, as
+// velocity Verlet needs them for its first half kick), wall-contact history, pair history keyed
+// by particle ids, and the step count. The static set-up (materials, walls, models, time step)
+// comes from the same scenario on restart; a fingerprint of it is checked.
+//
+// Writing re-sorts and rebuilds the neighbour list first (Simulation::rebuild_now) and reading
+// rebuilds, so a restarted run continues bitwise identically to the run that wrote the file.
+// The file is written beside its target and renamed, so a crash never leaves half a file.
+ErrorText write_checkpoint(Simulation& sim, const std::string& path);
+ErrorText read_checkpoint(const std::string& path, Simulation& sim);
+
+}  // namespace plowshare::dem

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "dem/Vec3.h"
+
+namespace plowshare::dem {
+
+// Geometry and kinematics of one contact, computed once by the pair-type code (sphere-sphere,
+// sphere-wall, later sphere-triangle) and handed read-only to every model slot.
+// "i" is the particle, "j" its partner (another particle or a wall).
+struct ContactGeometry {
+  Vec3 normal;                  // unit, from i towards j
+  double overlap_m = 0.0;       // > 0 in contact
+  double effective_radius_m = 0.0;
+  double effective_mass_kg = 0.0;
+  Vec3 lever_i;                 // contact point minus the centre of mass of i
+  Vec3 relative_velocity;       // velocity of i's material point at the contact minus j's
+  Vec3 rolling_velocity;        // relative rolling velocity used for the resistance direction
+  Vec3 relative_omega;          // omega_i - omega_j
+};
+
+// Per-contact state carried between steps. Orientation: from i to j.
+struct ContactState {
+  Vec3 tangential_m;     // Mindlin tangential displacement of i relative to j
+  Vec3 rolling_nm;       // epsd rolling spring torque acting on i
+  double age_s = 0.0;    // how long the contact has lasted
+};
+
+// What the models produce: a force on i (on j it is the opposite), a torque-only force applied
+// at the contact point (rolling resistance of the paper's engine: no linear effect) and a pure
+// couple on i (on j it is the opposite).
+struct ContactOutput {
+  Vec3 force_on_i;
+  Vec3 torque_only_force_on_i;
+  Vec3 couple_on_i;
+  double normal_force_n = 0.0;
+};
+
+}  // namespace plowshare::dem

@@ -1,0 +1,34 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/ParticleStore.h"
+
+namespace plowshare::dem {
+
+// Half Verlet list from a cell grid. Particles are first re-sorted by cell (z-major), so that
+// every partner j of i comes from i's own cell or one of the 13 "forward" cells and therefore
+// j > i: a thread owning a range of i writes below its range only to itself.
+class NeighborList {
+ public:
+  // Sorts `particles` by cell (stable, so equal input gives equal order) and builds the list of
+  // pairs closer than r_i + r_j + skin. `order` receives new-to-old indices.
+  void rebuild(ParticleStore& particles, double skin_m, int threads,
+               std::vector<std::uint32_t>& order);
+
+  const std::vector<std::uint32_t>& row_start() const { return row_start_; }
+  const std::vector<std::uint32_t>& partner() const { return partner_; }
+  std::size_t pair_count() const { return partner_.size(); }
+  std::size_t memory_bytes() const;
+
+ private:
+  std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<std::uint32_t> row_start_;
+  std::vector<std::uint32_t> partner_;
+  std::vector<std::uint32_t> count_;
+  int nx_ = 1, ny_ = 1, nz_ = 1;
+};
+
+}  // namespace plowshare::dem

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "dem/ContactGeometry.h"
+#include "dem/Vec3.h"
+
+namespace plowshare::dem {
+
+// A sphere touches at most three faces of convex analytic walls at once (a box corner); a
+// fourth simultaneous wall contact is computed without history and counted.
+inline constexpr int kWallSlots = 3;
+
+struct WallContactSlot {
+  std::int32_t face = -1;  // global wall face index, -1 when free
+  ContactState state;
+};
+
+// One sphere as the user gives it; the store derives mass and inertia from the material.
+struct ParticleSpec {
+  Vec3 position_m;
+  Vec3 velocity_m_s;
+  Vec3 omega_rad_s;
+  double radius_m = 0.0;
+  unsigned material = 0;
+  unsigned family = 0;  // group tag for output and insertion bookkeeping
+};
+
+// Structure of arrays: one array per field, in cell order after every neighbour rebuild.
+// `id` is the stable identity (insertion order), used for history and output.
+struct ParticleStore {
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<Vec3> omega;
+  std::vector<Vec3> force;
+  std::vector<Vec3> torque;
+  std::vector<double> radius;
+  std::vector<double> mass;
+  std::vector<double> inv_mass;
+  std::vector<double> inv_inertia;
+  std::vector<std::uint32_t> material;
+  std::vector<std::uint32_t> family;
+  std::vector<std::uint32_t> id;
+  std::vector<WallContactSlot> wall_slots;  // kWallSlots per particle
+  // Bit k set while wall slot k holds a contact: lets the hot loop skip free slots unread.
+  std::vector<std::uint8_t> wall_slot_mask;
+
+  std::size_t size() const { return position.size(); }
+  void push_back(const ParticleSpec& spec, double density_kg_m3, std::uint32_t new_id);
+  // Reorders every field: new index k takes the particle at old index order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+  std::size_t memory_bytes() const;
+};
+
+}  // namespace plowshare::dem

@@ -1,0 +1,131 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/ContactHistoryStore.h"
+#include "dem/MaterialTable.h"
+#include "dem/NeighborList.h"
+#include "dem/ParticleStore.h"
+#include "dem/Result.h"
+#include "dem/SimulationSettings.h"
+#include "dem/TimeStepEstimate.h"
+#include "dem/WallFace.h"
+#include "dem/WallLoad.h"
+
+namespace plowshare::dem {
+
+struct EnergyReport {
+  double translational_j = 0.0;
+  double rotational_j = 0.0;
+  double gravitational_j = 0.0;  // -m g.x, zero at the origin
+  double elastic_j = 0.0;        // Hertz normal springs (tangential springs not included)
+  double total_j() const { return translational_j + rotational_j + gravitational_j + elastic_j; }
+};
+
+// The engine for spheres against analytic walls. Velocity Verlet; forces from the contact
+// kernel over a half Verlet list; deterministic for a given thread count (each force is summed
+// in an order that depends only on the particle order and the thread partition).
+class Simulation {
+ public:
+  static Result<Simulation> create(const SimulationSettings& settings);
+
+  // Validated append; forces a neighbour rebuild before the next step.
+  ErrorText add_particles(std::span<const ParticleSpec> specs);
+  void step();
+  void run_steps(std::uint64_t n);
+
+  double time_s() const { return start_time_s_ + double(step_count_) * dt_s_; }
+  std::uint64_t step_count() const { return step_count_; }
+  double time_step_s() const { return dt_s_; }
+  int threads() const { return threads_; }
+  // Changes the thread count (and so the summation partition) from the next step on.
+  void set_threads(int threads);
+  const TimeStepAdvice& time_step_advice() const { return advice_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  const ParticleStore& particles() const { return particles_; }
+  // For tests and set-up code: changes invalidate the forces, recomputed before the next step.
+  ParticleStore& mutable_particles();
+  const MaterialTable& materials() const { return materials_; }
+  const SimulationSettings& settings() const { return settings_; }
+
+  const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+  void set_wall_enabled(std::size_t wall, bool enabled);
+  double wall_angle_rad(std::size_t wall) const;
+
+  std::size_t particle_contacts() const { return particle_contacts_; }
+  std::size_t wall_contacts() const { return wall_contacts_; }
+  std::size_t neighbour_rebuilds() const { return rebuilds_; }
+  std::size_t pair_count() const { return neighbors_.pair_count(); }
+  std::size_t wall_slot_overflows() const { return wall_slot_overflows_; }
+  EnergyReport energies() const;
+  std::size_t memory_bytes() const;
+
+  // Checkpoint support: the complete dynamic state, independent of the internal order.
+  std::vector<KeyedContact> keyed_contacts() const;
+  void restore_state(ParticleStore particles, std::uint64_t step_count,
+                     std::vector<KeyedContact> contacts);
+  // Re-sorts and rebuilds at once. A checkpoint is written right after this call and a
+  // restart rebuilds on load, so both continue from the same order and the same list, which
+  // keeps them bitwise identical.
+  void rebuild_now();
+
+ private:
+  void rebuild();
+  void ensure_forces();
+  void compute_forces();
+  void evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force, Vec3* wall_torque,
+                      unsigned* wall_count, std::size_t& overflow) const;
+  ErrorText check_particle(const ParticleSpec& s) const;
+
+  SimulationSettings settings_;
+  MaterialTable materials_;
+  ParticleStore particles_;
+  NeighborList neighbors_;
+  ContactHistoryStore history_;
+  std::vector<WallFace> faces_;
+  enum : std::uint8_t { kFaceOff, kFaceStaticPlane, kFaceStatic, kFaceMoving };
+  std::vector<std::uint8_t> face_mode_;  // refreshed before every force evaluation
+  std::vector<bool> wall_enabled_;
+  std::vector<WallLoad> wall_loads_;
+  // Per-step wall kinematics (rest-to-world rotation, angular velocity vector).
+  std::vector<Rotation> wall_rotation_;
+  std::vector<Vec3> wall_omega_;
+  std::vector<Vec3> wall_origin_;
+
+  std::optional<std::vector<KeyedContact>> pending_contacts_;
+  std::vector<Vec3> reference_position_;
+  std::vector<std::uint32_t> order_;
+  // Thread partition of particles and spill buffers for partners beyond a thread's range.
+  std::vector<std::uint32_t> range_begin_;  // threads + 1 entries
+  std::vector<std::uint32_t> spill_begin_;  // offsets into spill_force_, threads + 1 entries
+  std::vector<std::uint32_t> spill_end_particle_;
+  std::vector<Vec3> spill_force_;
+  std::vector<Vec3> spill_torque_;
+  std::vector<Vec3> thread_wall_force_;
+  std::vector<Vec3> thread_wall_torque_;
+  std::vector<unsigned> thread_wall_count_;
+  std::vector<std::size_t> thread_counts_;
+
+  TimeStepAdvice advice_;
+  std::vector<std::string> warnings_;
+  double dt_s_ = 0.0;
+  double start_time_s_ = 0.0;
+  double skin_m_ = 0.0;
+  double max_radius_m_ = 0.0;
+  std::uint64_t step_count_ = 0;
+  std::uint32_t next_id_ = 0;
+  int threads_ = 1;
+  bool rebuild_requested_ = true;
+  bool forces_valid_ = false;
+  std::size_t particle_contacts_ = 0;
+  std::size_t wall_contacts_ = 0;
+  std::size_t rebuilds_ = 0;
+  std::size_t wall_slot_overflows_ = 0;
+};
+
+}  // namespace plowshare::dem

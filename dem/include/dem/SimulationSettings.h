@@ -1,0 +1,32 @@
+#pragma once
+
+#include <vector>
+
+#include "dem/ContactModelSettings.h"
+#include "dem/Material.h"
+#include "dem/ParticleStore.h"
+#include "dem/Vec3.h"
+#include "dem/WallSettings.h"
+
+namespace plowshare::dem {
+
+// Plain aggregate describing a run; Simulation::create validates it.
+struct SimulationSettings {
+  std::vector<Material> materials;
+  std::vector<PairProperties> particle_pairs;  // explicit particle-particle coefficients
+  std::vector<PairProperties> wall_pairs;      // material_a: particle, material_b: wall
+  ContactModelSettings models;
+  std::vector<WallSettings> walls;
+  std::vector<ParticleSpec> particles;
+  Vec3 gravity_m_s2{0.0, 0.0, -9.81};
+  double time_step_s = 0.0;             // 0: use the recommended step
+  double max_impact_speed_m_s = 1.0;    // for the Hertz-time criterion of the step
+  double skin_m = 0.0;                  // 0: half the largest radius
+  // Radii expected later (inflow): used for the step and neighbour cut-offs; 0 = none.
+  double expected_min_radius_m = 0.0;
+  double expected_max_radius_m = 0.0;
+  int threads = 0;                      // 0: OpenMP default
+  double start_time_s = 0.0;
+};
+
+}  // namespace plowshare::dem

@@ -1,0 +1,117 @@
+#include "dem/Checkpoint.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <type_traits>
+
+namespace plowshare::dem {
+namespace {
+
+constexpr char kMagic[16] = "PLOWSHARE-DEM-1";
+
+struct Fingerprint {
+  std::uint64_t materials = 0;
+  std::uint64_t walls = 0;
+  double time_step_s = 0.0;
+  double start_time_s = 0.0;
+  std::int64_t threads = 0;
+};
+
+Fingerprint fingerprint(const Simulation& sim) {
+  return {sim.materials().size(), sim.settings().walls.size(), sim.time_step_s(),
+          sim.settings().start_time_s, sim.threads()};
+}
+
+template <typename T>
+void put(std::ofstream& out, const std::vector<T>& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  const std::uint64_t n = v.size();
+  out.write(reinterpret_cast<const char*>(&n), sizeof n);
+  out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
+}
+
+template <typename T>
+bool get(std::ifstream& in, std::vector<T>& v) {
+  std::uint64_t n = 0;
+  if (!in.read(reinterpret_cast<char*>(&n), sizeof n)) return false;
+  if (n > (std::uint64_t(1) << 36)) return false;
+  v.resize(n);
+  return bool(in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))));
+}
+
+}  // namespace
+
+ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
+  sim.rebuild_now();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) return "cannot write checkpoint '" + tmp + "'";
+    out.write(kMagic, sizeof kMagic);
+    const Fingerprint f = fingerprint(sim);
+    out.write(reinterpret_cast<const char*>(&f), sizeof f);
+    const std::uint64_t step = sim.step_count();
+    out.write(reinterpret_cast<const char*>(&step), sizeof step);
+    const ParticleStore& p = sim.particles();
+    put(out, p.position);
+    put(out, p.velocity);
+    put(out, p.omega);
+    put(out, p.force);
+    put(out, p.torque);
+    put(out, p.radius);
+    put(out, p.mass);
+    put(out, p.inv_mass);
+    put(out, p.inv_inertia);
+    put(out, p.material);
+    put(out, p.family);
+    put(out, p.id);
+    put(out, p.wall_slots);
+    put(out, p.wall_slot_mask);
+    put(out, sim.keyed_contacts());
+    out.flush();
+    if (!out) return "error while writing checkpoint '" + tmp + "'";
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    return "cannot rename checkpoint to '" + path + "'";
+  return std::nullopt;
+}
+
+ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "cannot open checkpoint '" + path + "'";
+  char magic[sizeof kMagic] = {};
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    return "'" + path + "' is not a plowshare DEM checkpoint";
+  Fingerprint f;
+  in.read(reinterpret_cast<char*>(&f), sizeof f);
+  const Fingerprint g = fingerprint(sim);
+  if (!in || f.materials != g.materials || f.walls != g.walls || f.time_step_s != g.time_step_s ||
+      f.start_time_s != g.start_time_s)
+    return "checkpoint '" + path +
+           "' was written by a different set-up (materials, walls or time step differ)";
+  std::uint64_t step = 0;
+  in.read(reinterpret_cast<char*>(&step), sizeof step);
+  ParticleStore p;
+  std::vector<KeyedContact> contacts;
+  const bool ok = get(in, p.position) && get(in, p.velocity) && get(in, p.omega) &&
+                  get(in, p.force) && get(in, p.torque) && get(in, p.radius) && get(in, p.mass) &&
+                  get(in, p.inv_mass) && get(in, p.inv_inertia) && get(in, p.material) &&
+                  get(in, p.family) && get(in, p.id) && get(in, p.wall_slots) &&
+                  get(in, p.wall_slot_mask) && get(in, contacts);
+  if (!ok) return "checkpoint '" + path + "' is truncated";
+  const std::size_t n = p.position.size();
+  if (p.velocity.size() != n || p.id.size() != n || p.wall_slots.size() != n * kWallSlots ||
+      p.wall_slot_mask.size() != n)
+    return "checkpoint '" + path + "' is inconsistent";
+  if (f.threads != g.threads)
+    std::fprintf(stderr,
+                 "warning: checkpoint written with %lld threads, restarted with %lld: the "
+                 "continuation is not bitwise identical\n",
+                 (long long)f.threads, (long long)g.threads);
+  sim.restore_state(std::move(p), step, std::move(contacts));
+  return std::nullopt;
+}
+
+}  // namespace plowshare::dem

@@ -1,0 +1,268 @@
+#include "dem/Hdf5Output.h"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "dem/Simulation.h"
+
+namespace plowshare::dem {
+namespace {
+
+void write_string_attribute(hid_t object, const char* name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, value.c_str());
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void write_double_attribute(hid_t object, const char* name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+void write_array(hid_t group, const char* name, hid_t type, const void* data, hsize_t rows,
+                 hsize_t columns, const std::string& unit) {
+  const hsize_t dims[2] = {rows, columns};
+  const hid_t space = H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr);
+  const hid_t ds = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (rows > 0) H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  write_string_attribute(ds, "unit", unit);
+  H5Dclose(ds);
+  H5Sclose(space);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Hdf5Output>> Hdf5Output::create(const Hdf5OutputSettings& settings) {
+  using R = Result<std::unique_ptr<Hdf5Output>>;
+  if (settings.path.empty()) return R::failure("output path is empty");
+  std::unique_ptr<Hdf5Output> out(new Hdf5Output());
+  out->settings_ = settings;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const auto parent = std::filesystem::path(settings.path).parent_path();
+  if (!parent.empty()) std::filesystem::create_directories(parent);
+  out->file_ = H5Fcreate(settings.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (out->file_ < 0) return R::failure("cannot create HDF5 file '" + settings.path + "'");
+  return R(std::move(out));
+}
+
+Hdf5Output::~Hdf5Output() {
+  if (file_ >= 0) {
+    flush_series();
+    for (auto& s : series_)
+      if (s.id >= 0) H5Dclose(s.id);
+    H5Fclose(file_);
+  }
+}
+
+void Hdf5Output::add_series(const std::string& name, const std::string& unit, int columns) {
+  Series s;
+  s.name = name;
+  s.unit = unit;
+  s.columns = columns;
+  const hsize_t dims[2] = {0, hsize_t(columns)};
+  const hsize_t maxdims[2] = {H5S_UNLIMITED, hsize_t(columns)};
+  const hsize_t chunk[2] = {256, hsize_t(columns)};
+  const int rank = columns == 1 ? 1 : 2;
+  const hid_t space = H5Screate_simple(rank, dims, maxdims);
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, rank, chunk);
+  const std::string path = "/timeseries/" + name;
+  s.id = H5Dcreate2(file_, path.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  write_string_attribute(s.id, "unit", unit);
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  series_.push_back(std::move(s));
+}
+
+void Hdf5Output::on_start(const Simulation& sim) {
+  const hid_t ts = H5Gcreate2(file_, "/timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Gclose(ts);
+  const hid_t snaps = H5Gcreate2(file_, "/snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Gclose(snaps);
+  const hid_t walls = H5Gcreate2(file_, "/timeseries/walls", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Gclose(walls);
+  add_series("time", "s", 1);
+  add_series("step", "1", 1);
+  add_series("kinetic_energy", "J", 1);
+  add_series("rotational_energy", "J", 1);
+  add_series("particle_count", "1", 1);
+  add_series("particle_contacts", "1", 1);
+  add_series("wall_contacts", "1", 1);
+  for (const auto& w : sim.settings().walls) {
+    const std::string g = "walls/" + w.name;
+    const hid_t group = H5Gcreate2(file_, ("/timeseries/" + g).c_str(), H5P_DEFAULT, H5P_DEFAULT,
+                                   H5P_DEFAULT);
+    write_string_attribute(group, "description",
+                           "load exerted by the particles on the wall; torque about the wall's "
+                           "torque reference point");
+    H5Gclose(group);
+    add_series(g + "/force", "N", 3);
+    add_series(g + "/torque", "N m", 3);
+    add_series(g + "/angle", "rad", 1);
+  }
+  const hid_t root = H5Gopen2(file_, "/", H5P_DEFAULT);
+  write_double_attribute(root, "time_step_s", sim.time_step_s());
+  write_string_attribute(root, "layout", "plowshare dem output 1 (docs/dem-output.md)");
+  H5Gclose(root);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void Hdf5Output::on_sample(const Simulation& sim) {
+  const EnergyReport e = sim.energies();
+  std::size_t k = 0;
+  auto push = [&](double v) { series_[k++].buffer.push_back(v); };
+  auto push3 = [&](const Vec3& v) {
+    auto& b = series_[k++].buffer;
+    b.push_back(v.x);
+    b.push_back(v.y);
+    b.push_back(v.z);
+  };
+  push(sim.time_s());
+  push(double(sim.step_count()));
+  push(e.translational_j);
+  push(e.rotational_j);
+  push(double(sim.particles().size()));
+  push(double(sim.particle_contacts()));
+  push(double(sim.wall_contacts()));
+  for (std::size_t w = 0; w < sim.wall_loads().size(); ++w) {
+    push3(sim.wall_loads()[w].force_n);
+    push3(sim.wall_loads()[w].torque_nm);
+    push(sim.wall_angle_rad(w));
+  }
+  if (++buffered_rows_ >= settings_.flush_every_samples) {
+    flush_series();
+    H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  }
+}
+
+void Hdf5Output::flush_series() {
+  if (buffered_rows_ == 0) return;
+  for (auto& s : series_) {
+    const hsize_t cols = hsize_t(s.columns);
+    const int rank = s.columns == 1 ? 1 : 2;
+    const hsize_t new_dims[2] = {hsize_t(written_rows_ + buffered_rows_), cols};
+    H5Dset_extent(s.id, new_dims);
+    const hid_t file_space = H5Dget_space(s.id);
+    const hsize_t start[2] = {hsize_t(written_rows_), 0};
+    const hsize_t count[2] = {hsize_t(buffered_rows_), cols};
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hid_t mem_space = H5Screate_simple(rank, count, nullptr);
+    H5Dwrite(s.id, H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT, s.buffer.data());
+    H5Sclose(mem_space);
+    H5Sclose(file_space);
+    s.buffer.clear();
+  }
+  written_rows_ += buffered_rows_;
+  buffered_rows_ = 0;
+}
+
+void Hdf5Output::write_state(const Simulation& sim, const std::string& group_path) {
+  const ParticleStore& p = sim.particles();
+  const std::size_t n = p.size();
+  // Sorted by id so that row k is the same particle in every snapshot.
+  std::vector<std::uint32_t> row_of(n);
+  for (std::size_t i = 0; i < n; ++i) row_of[p.id[i]] = std::uint32_t(i);
+  std::vector<double> x(3 * n), v(3 * n), w(3 * n), r(n);
+  std::vector<std::uint32_t> mat(n), fam(n), ids(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = row_of[k];
+    const Vec3 a = p.position[i], b = p.velocity[i], c = p.omega[i];
+    x[3 * k] = a.x, x[3 * k + 1] = a.y, x[3 * k + 2] = a.z;
+    v[3 * k] = b.x, v[3 * k + 1] = b.y, v[3 * k + 2] = b.z;
+    w[3 * k] = c.x, w[3 * k + 1] = c.y, w[3 * k + 2] = c.z;
+    r[k] = p.radius[i];
+    mat[k] = p.material[i];
+    fam[k] = p.family[i];
+    ids[k] = p.id[i];
+  }
+  const hid_t g = H5Gcreate2(file_, group_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  write_double_attribute(g, "time_s", sim.time_s());
+  write_double_attribute(g, "step", double(sim.step_count()));
+  write_array(g, "position", H5T_NATIVE_DOUBLE, x.data(), n, 3, "m");
+  write_array(g, "velocity", H5T_NATIVE_DOUBLE, v.data(), n, 3, "m/s");
+  write_array(g, "angular_velocity", H5T_NATIVE_DOUBLE, w.data(), n, 3, "rad/s");
+  write_array(g, "radius", H5T_NATIVE_DOUBLE, r.data(), n, 1, "m");
+  write_array(g, "material", H5T_NATIVE_UINT32, mat.data(), n, 1, "1");
+  write_array(g, "family", H5T_NATIVE_UINT32, fam.data(), n, 1, "1");
+  write_array(g, "id", H5T_NATIVE_UINT32, ids.data(), n, 1, "1");
+  H5Gclose(g);
+  snapshots_.push_back({group_path, sim.time_s(), n});
+}
+
+void Hdf5Output::on_snapshot(const Simulation& sim) {
+  if (sim.step_count() == last_snapshot_step_) return;
+  last_snapshot_step_ = sim.step_count();
+  char name[64];
+  std::snprintf(name, sizeof name, "/snapshots/%06zu", snapshots_.size());
+  write_state(sim, name);
+  flush_series();
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  write_xdmf();
+}
+
+void Hdf5Output::on_finish(const Simulation& sim) {
+  if (finished_) return;
+  finished_ = true;
+  on_snapshot(sim);  // the last snapshot is the final state unless it was just written
+  write_state(sim, "/final");
+  snapshots_.pop_back();  // /final duplicates the last snapshot in the XDMF view
+  flush_series();
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  write_xdmf();
+}
+
+void Hdf5Output::write_xdmf() const {
+  const std::filesystem::path h5(settings_.path);
+  std::filesystem::path xdmf = h5;
+  xdmf.replace_extension(".xdmf");
+  const std::string file = h5.filename().string();
+  std::ofstream out(xdmf.string() + ".tmp");
+  out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      << "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const auto& s : snapshots_) {
+    auto item = [&](const char* name, int cols, const char* type, int precision) {
+      out << "      <DataItem Dimensions=\"" << s.count;
+      if (cols > 1) out << " " << cols;
+      out << "\" NumberType=\"" << type << "\" Precision=\"" << precision
+          << "\" Format=\"HDF\">" << file << ":" << s.group << "/" << name << "</DataItem>\n";
+    };
+    out << "   <Grid Name=\"" << s.group << "\" GridType=\"Uniform\">\n"
+        << "    <Time Value=\"" << s.time_s << "\"/>\n"
+        << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.count << "\"/>\n"
+        << "    <Geometry GeometryType=\"XYZ\">\n";
+    item("position", 3, "Float", 8);
+    out << "    </Geometry>\n";
+    const char* vectors[] = {"velocity", "angular_velocity"};
+    for (const char* v : vectors) {
+      out << "    <Attribute Name=\"" << v << "\" AttributeType=\"Vector\" Center=\"Node\">\n";
+      item(v, 3, "Float", 8);
+      out << "    </Attribute>\n";
+    }
+    out << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    item("radius", 1, "Float", 8);
+    out << "    </Attribute>\n";
+    const char* ints[] = {"material", "family", "id"};
+    for (const char* v : ints) {
+      out << "    <Attribute Name=\"" << v << "\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+      item(v, 1, "UInt", 4);
+      out << "    </Attribute>\n";
+    }
+    out << "   </Grid>\n";
+  }
+  out << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  out.close();
+  std::filesystem::rename(xdmf.string() + ".tmp", xdmf);
+}
+
+}  // namespace plowshare::dem

@@ -1,0 +1,51 @@
+#include "dem/RunController.h"
+
+#include <cmath>
+
+#include "dem/Checkpoint.h"
+
+namespace plowshare::dem {
+
+Result<RunController> RunController::create(const RunSchedule& schedule) {
+  using R = Result<RunController>;
+  if (!(schedule.end_time_s >= 0.0)) return R::failure("end time must be >= 0");
+  if (schedule.sample_every_s < 0 || schedule.snapshot_every_s < 0 ||
+      schedule.checkpoint_every_s < 0)
+    return R::failure("output intervals must be >= 0");
+  if (schedule.checkpoint_every_s > 0 && schedule.checkpoint_path.empty())
+    return R::failure("checkpoints need a checkpoint path");
+  RunController c;
+  c.schedule_ = schedule;
+  return c;
+}
+
+ErrorText RunController::run(Simulation& sim) {
+  const double dt = sim.time_step_s();
+  auto every = [dt](double interval) -> std::uint64_t {
+    return interval > 0.0 ? std::max<std::uint64_t>(1, std::llround(interval / dt)) : 0;
+  };
+  const std::uint64_t sample = every(schedule_.sample_every_s);
+  const std::uint64_t snapshot = every(schedule_.snapshot_every_s);
+  const std::uint64_t checkpoint = every(schedule_.checkpoint_every_s);
+  const double t0 = sim.settings().start_time_s;
+  const std::uint64_t last =
+      std::uint64_t(std::llround((schedule_.end_time_s - t0) / dt));
+  // A short first step makes forces, contacts and loads of the initial state available.
+  for (auto* o : observers_) o->on_start(sim);
+  const bool fresh = sim.step_count() == 0;
+  while (sim.step_count() < last) {
+    sim.step();
+    for (const auto& inflow : inflows_) inflow.apply(sim);
+    const std::uint64_t k = sim.step_count();
+    if (sample && (k % sample == 0 || (fresh && k == 1)))
+      for (auto* o : observers_) o->on_sample(sim);
+    if (snapshot && k % snapshot == 0)
+      for (auto* o : observers_) o->on_snapshot(sim);
+    if (checkpoint && k % checkpoint == 0 && k < last)
+      if (auto e = write_checkpoint(sim, schedule_.checkpoint_path)) return e;
+  }
+  for (auto* o : observers_) o->on_finish(sim);
+  return std::nullopt;
+}
+
+}  // namespace plowshare::dem

@@ -1,0 +1,236 @@
+#include "dem/Simulation.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace plowshare::dem {
+
+ErrorText Simulation::check_particle(const ParticleSpec& s) const {
+  if (!(s.radius_m > 0.0) || !std::isfinite(s.radius_m)) return "particle radius must be > 0";
+  if (s.material >= materials_.size()) return "particle material index out of range";
+  const Vec3 v[3] = {s.position_m, s.velocity_m_s, s.omega_rad_s};
+  for (const auto& x : v)
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+      return "particle position, velocity and angular velocity must be finite";
+  return std::nullopt;
+}
+
+Result<Simulation> Simulation::create(const SimulationSettings& settings) {
+  using R = Result<Simulation>;
+  if (auto e = settings.models.validate()) return R::failure(*e);
+  auto table = MaterialTable::create(settings.materials, settings.particle_pairs,
+                                     settings.wall_pairs, settings.models.damping);
+  if (!table) return R::failure(table.error());
+  Simulation sim;
+  sim.settings_ = settings;
+  sim.materials_ = std::move(table.value());
+  sim.start_time_s_ = settings.start_time_s;
+  for (std::size_t w = 0; w < settings.walls.size(); ++w) {
+    WallSettings ws = settings.walls[w];
+    if (auto e = ws.validate()) return R::failure(*e);
+    if (ws.material >= sim.materials_.size())
+      return R::failure("wall '" + ws.name + "': material index out of range");
+    if (ws.rotation) {
+      ws.rotation->axis = ws.rotation->axis * (1.0 / norm(ws.rotation->axis));
+      ws.torque_reference_m = ws.rotation->origin_m;
+    }
+    sim.settings_.walls[w] = ws;
+    auto faces = make_faces(ws, std::uint32_t(w));
+    sim.faces_.insert(sim.faces_.end(), faces.begin(), faces.end());
+  }
+  sim.wall_enabled_.assign(settings.walls.size(), true);
+  sim.wall_loads_.assign(settings.walls.size(), {});
+  sim.wall_rotation_.assign(settings.walls.size(), {});
+  sim.wall_omega_.assign(settings.walls.size(), {});
+  sim.wall_origin_.assign(settings.walls.size(), {});
+  sim.threads_ = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+
+  double r_min = settings.expected_min_radius_m;
+  double r_max = settings.expected_max_radius_m;
+  for (const auto& p : settings.particles) {
+    if (auto e = sim.check_particle(p)) return R::failure(*e);
+    r_min = r_min > 0.0 ? std::min(r_min, p.radius_m) : p.radius_m;
+    r_max = std::max(r_max, p.radius_m);
+  }
+  if (!(r_min > 0.0) && !(settings.time_step_s > 0.0))
+    return R::failure("no particles and no expected radius: cannot choose a time step");
+  if (r_min > 0.0) {
+    TimeStepAdvice a;
+    a.rayleigh_time_s = 1e300;
+    a.hertz_time_s = 1e300;
+    for (unsigned m = 0; m < sim.materials_.size(); ++m) {
+      a.rayleigh_time_s = std::min(a.rayleigh_time_s, rayleigh_time_s(sim.materials_.material(m), r_min));
+      a.hertz_time_s = std::min(a.hertz_time_s, hertz_contact_time_s(sim.materials_.material(m), r_min,
+                                                                     settings.max_impact_speed_m_s));
+    }
+    a.recommended_s = std::min(0.1 * a.rayleigh_time_s, a.hertz_time_s / 50.0);
+    a.safe_limit_s = std::min(0.2 * a.rayleigh_time_s, a.hertz_time_s / 20.0);
+    sim.advice_ = a;
+  }
+  sim.dt_s_ = settings.time_step_s > 0.0 ? settings.time_step_s : sim.advice_.recommended_s;
+  if (r_min > 0.0 && sim.dt_s_ > sim.advice_.safe_limit_s) {
+    std::ostringstream w;
+    w << "time step " << sim.dt_s_ << " s exceeds the safe limit " << sim.advice_.safe_limit_s
+      << " s (0.2 x Rayleigh time " << sim.advice_.rayleigh_time_s << " s, Hertz time / 20 at "
+      << settings.max_impact_speed_m_s << " m/s = " << sim.advice_.hertz_time_s / 20.0
+      << " s): contacts may be unresolved";
+    sim.warnings_.push_back(w.str());
+  }
+  sim.max_radius_m_ = r_max;
+  sim.skin_m_ = settings.skin_m > 0.0 ? settings.skin_m : 0.5 * r_max;
+  if (!(sim.skin_m_ > 0.0)) return R::failure("skin must be > 0 (set skin_m)");
+  for (const auto& p : settings.particles) {
+    const double rho = sim.materials_.material(p.material).density_kg_m3;
+    sim.particles_.push_back(p, rho, sim.next_id_++);
+  }
+  sim.settings_.particles.clear();  // the store owns them now
+  return sim;
+}
+
+ErrorText Simulation::add_particles(std::span<const ParticleSpec> specs) {
+  for (const auto& s : specs)
+    if (auto e = check_particle(s)) return e;
+  for (const auto& s : specs) {
+    if (s.radius_m > max_radius_m_) {
+      max_radius_m_ = s.radius_m;
+      if (!(settings_.skin_m > 0.0)) skin_m_ = std::max(skin_m_, 0.5 * max_radius_m_);
+    }
+    particles_.push_back(s, materials_.material(s.material).density_kg_m3, next_id_++);
+  }
+  rebuild_requested_ = true;
+  forces_valid_ = false;
+  return std::nullopt;
+}
+
+ParticleStore& Simulation::mutable_particles() {
+  rebuild_requested_ = true;
+  forces_valid_ = false;
+  return particles_;
+}
+
+void Simulation::set_wall_enabled(std::size_t wall, bool enabled) {
+  wall_enabled_.at(wall) = enabled;
+  forces_valid_ = false;
+}
+
+double Simulation::wall_angle_rad(std::size_t wall) const {
+  const auto& r = settings_.walls.at(wall).rotation;
+  return r ? r->angle_rad(time_s()) : 0.0;
+}
+
+void Simulation::set_threads(int threads) {
+  threads_ = threads > 0 ? threads : omp_get_max_threads();
+  rebuild();
+}
+
+void Simulation::rebuild_now() {
+  rebuild();
+}
+
+void Simulation::rebuild() {
+  std::vector<KeyedContact> keyed;
+  if (pending_contacts_) {
+    keyed = std::move(*pending_contacts_);
+    pending_contacts_.reset();
+  } else {
+    keyed = history_.export_keyed(neighbors_, particles_);
+  }
+  neighbors_.rebuild(particles_, skin_m_, threads_, order_);
+  history_.import_keyed(keyed, neighbors_, particles_, next_id_);
+  reference_position_ = particles_.position;
+
+  // Partition by work (pairs plus a per-particle share) so threads finish together.
+  const std::size_t n = particles_.size();
+  const auto& rows = neighbors_.row_start();
+  const auto& partner = neighbors_.partner();
+  const int t_count = threads_;
+  range_begin_.assign(std::size_t(t_count) + 1, std::uint32_t(n));
+  range_begin_[0] = 0;
+  const double total = double(neighbors_.pair_count()) + 4.0 * double(n);
+  std::size_t i = 0;
+  for (int t = 1; t < t_count; ++t) {
+    const double target = total * t / t_count;
+    while (i < n && double(rows[i]) + 4.0 * double(i) < target) ++i;
+    range_begin_[t] = std::uint32_t(i);
+  }
+  spill_begin_.assign(std::size_t(t_count) + 1, 0);
+  spill_end_particle_.assign(std::size_t(t_count), 0);
+  for (int t = 0; t < t_count; ++t) {
+    const std::uint32_t b1 = range_begin_[t + 1];
+    std::uint32_t end = b1;
+    for (std::uint32_t k = rows[range_begin_[t]]; k < rows[b1]; ++k)
+      end = std::max(end, partner[k] + 1);
+    spill_end_particle_[t] = end;
+    spill_begin_[t + 1] = spill_begin_[t] + (end - b1);
+  }
+  spill_force_.assign(spill_begin_[t_count], {});
+  spill_torque_.assign(spill_begin_[t_count], {});
+  rebuild_requested_ = false;
+  ++rebuilds_;
+}
+
+void Simulation::ensure_forces() {
+  if (forces_valid_) return;
+  if (rebuild_requested_) rebuild();
+  compute_forces();
+  forces_valid_ = true;
+}
+
+void Simulation::step() {
+  ensure_forces();
+  const double dt = dt_s_;
+  const double h = 0.5 * dt;
+  const Vec3 g = settings_.gravity_m_s2;
+  ParticleStore& p = particles_;
+  const long long n = (long long)p.size();
+  double max_d2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
+  for (long long i = 0; i < n; ++i) {
+    p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+    p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    p.position[i] += dt * p.velocity[i];
+    max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+  }
+  ++step_count_;
+  if (rebuild_requested_ || 4.0 * max_d2 > skin_m_ * skin_m_) rebuild();
+  compute_forces();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long long i = 0; i < n; ++i) {
+    p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+    p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+  }
+  forces_valid_ = true;
+}
+
+void Simulation::run_steps(std::uint64_t n) {
+  for (std::uint64_t k = 0; k < n; ++k) step();
+}
+
+std::vector<KeyedContact> Simulation::keyed_contacts() const {
+  return history_.export_keyed(neighbors_, particles_);
+}
+
+void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count,
+                               std::vector<KeyedContact> contacts) {
+  particles_ = std::move(particles);
+  step_count_ = step_count;
+  next_id_ = 0;
+  for (auto id : particles_.id) next_id_ = std::max(next_id_, id + 1);
+  for (double r : particles_.radius) max_radius_m_ = std::max(max_radius_m_, r);
+  if (!(settings_.skin_m > 0.0)) skin_m_ = std::max(skin_m_, 0.5 * max_radius_m_);
+  pending_contacts_ = std::move(contacts);
+  rebuild();
+  forces_valid_ = true;  // forces and torques come with the restored state
+}
+
+std::size_t Simulation::memory_bytes() const {
+  return particles_.memory_bytes() + neighbors_.memory_bytes() +
+         history_.states().capacity() * (sizeof(ContactState) + 1) +
+         reference_position_.capacity() * sizeof(Vec3) + order_.capacity() * 4 +
+         (spill_force_.capacity() + spill_torque_.capacity()) * sizeof(Vec3);
+}
+
+}  // namespace plowshare::dem

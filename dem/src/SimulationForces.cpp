@@ -1,0 +1,228 @@
+#include <omp.h>
+
+#include <algorithm>
+
+#include "dem/ContactKernel.h"
+#include "dem/Simulation.h"
+
+namespace plowshare::dem {
+
+void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force,
+                                Vec3* wall_torque, unsigned* wall_count,
+                                std::size_t& overflow) const {
+  const ParticleStore& p = particles_;
+  const Vec3 x = p.position[i];
+  const double r = p.radius[i];
+  WallContactSlot* slots = const_cast<WallContactSlot*>(&p.wall_slots[i * kWallSlots]);
+  std::uint8_t& mask = const_cast<std::uint8_t&>(p.wall_slot_mask[i]);
+  std::uint8_t seen = 0;
+  for (std::size_t fi = 0; fi < faces_.size(); ++fi) {
+    const WallFace& face = faces_[fi];
+    const std::uint8_t mode = face_mode_[fi];
+    if (mode == kFaceOff) continue;
+    const std::uint32_t w = face.wall;
+    const bool moving = mode == kFaceMoving;
+    const Vec3 origin = wall_origin_[w];
+    FaceDistance fd;
+    if (mode == kFaceStaticPlane) {
+      // Fast path for the common case: a fixed unbounded plane.
+      const double s = dot(x - face.point_m, face.direction);
+      if (s >= r || s <= -r) continue;
+      fd.distance_m = s;
+      fd.toward_wall = -face.direction;
+    } else {
+      const Vec3 x_rest = moving ? origin + wall_rotation_[w].apply_inverse(x - origin) : x;
+      if (!face_distance(face, x_rest, fd)) continue;
+      if (fd.distance_m >= r || fd.distance_m <= -r) continue;
+    }
+    ContactGeometry g;
+    g.overlap_m = r - fd.distance_m;
+    g.normal = moving ? wall_rotation_[w].apply(fd.toward_wall) : fd.toward_wall;
+    g.effective_radius_m = r;
+    g.effective_mass_kg = p.mass[i];
+    g.lever_i = (r - 0.5 * g.overlap_m) * g.normal;
+    const Vec3 contact = x + g.lever_i;
+    const Vec3 omega_w = wall_omega_[w];
+    const Vec3 v_wall = cross(omega_w, contact - origin);
+    g.relative_velocity = p.velocity[i] + cross(p.omega[i], g.lever_i) - v_wall;
+    // Relative rolling of the sphere on the wall: zero when both turn together.
+    g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
+    g.relative_omega = p.omega[i] - omega_w;
+
+    int slot = -1;
+    for (int k = 0; k < kWallSlots; ++k)
+      if ((mask >> k & 1) && slots[k].face == int(fi)) slot = k;
+    if (slot < 0)
+      for (int k = 0; k < kWallSlots; ++k)
+        if (!(mask >> k & 1)) {
+          slot = k;
+          slots[k].face = int(fi);
+          slots[k].state = {};
+          mask |= std::uint8_t(1u << k);
+          break;
+        }
+    ContactState scratch;
+    ContactState& state = slot >= 0 ? slots[slot].state : scratch;
+    if (slot >= 0)
+      seen |= std::uint8_t(1u << slot);
+    else
+      ++overflow;
+    const PairCoefficients& c =
+        materials_.wall_pair(p.material[i], settings_.walls[w].material);
+    const ContactOutput out = evaluate_contact(g, c, settings_.models, state, dt_s_);
+    const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
+    f += out.force_on_i;
+    t += cross(g.lever_i, lever_force) + out.couple_on_i;
+    wall_force[w] -= out.force_on_i;
+    wall_torque[w] -= cross(contact - settings_.walls[w].torque_reference_m, lever_force) +
+                      out.couple_on_i;
+    ++wall_count[w];
+  }
+  if (mask != seen) {
+    for (int k = 0; k < kWallSlots; ++k)
+      if ((mask >> k & 1) && !(seen >> k & 1)) slots[k] = {};
+    mask = seen;
+  }
+}
+
+void Simulation::compute_forces() {
+  ParticleStore& p = particles_;
+  const std::size_t n = p.size();
+  const std::size_t n_walls = settings_.walls.size();
+  const double t_now = time_s();
+  for (std::size_t w = 0; w < n_walls; ++w) {
+    const auto& rot = settings_.walls[w].rotation;
+    if (!rot) continue;
+    wall_rotation_[w] = Rotation::about(rot->axis, rot->angle_rad(t_now));
+    wall_omega_[w] = rot->axis * rot->omega_rad_s(t_now);
+    wall_origin_[w] = rot->origin_m;
+  }
+  face_mode_.resize(faces_.size());
+  for (std::size_t fi = 0; fi < faces_.size(); ++fi) {
+    const WallFace& face = faces_[fi];
+    if (!wall_enabled_[face.wall])
+      face_mode_[fi] = kFaceOff;
+    else if (settings_.walls[face.wall].rotation)
+      face_mode_[fi] = kFaceMoving;
+    else if (face.kind == FaceKind::plane && face.radius_m == 0.0)
+      face_mode_[fi] = kFaceStaticPlane;
+    else
+      face_mode_[fi] = kFaceStatic;
+  }
+  const int t_count = threads_;
+  thread_wall_force_.assign(std::size_t(t_count) * n_walls, {});
+  thread_wall_torque_.assign(std::size_t(t_count) * n_walls, {});
+  thread_wall_count_.assign(std::size_t(t_count) * n_walls, 0);
+  thread_counts_.assign(std::size_t(t_count) * 3, 0);
+  const auto& rows = neighbors_.row_start();
+  const auto& partner = neighbors_.partner();
+  std::vector<ContactState>& states = history_.states();
+  std::vector<std::uint8_t>& active = history_.active();
+  const ContactModelSettings& models = settings_.models;
+  const double dt = dt_s_;
+
+#pragma omp parallel num_threads(t_count)
+  {
+    const int tid = omp_get_thread_num();
+    const std::uint32_t b0 = range_begin_[tid];
+    const std::uint32_t b1 = range_begin_[tid + 1];
+    Vec3* spill_f = spill_force_.data() + spill_begin_[tid];
+    Vec3* spill_t = spill_torque_.data() + spill_begin_[tid];
+    std::fill(spill_f, spill_force_.data() + spill_begin_[tid + 1], Vec3{});
+    std::fill(spill_t, spill_torque_.data() + spill_begin_[tid + 1], Vec3{});
+    for (std::uint32_t i = b0; i < b1; ++i) {
+      p.force[i] = {};
+      p.torque[i] = {};
+    }
+    Vec3* wf = thread_wall_force_.data() + tid * n_walls;
+    Vec3* wt = thread_wall_torque_.data() + tid * n_walls;
+    unsigned* wc = thread_wall_count_.data() + tid * n_walls;
+    std::size_t pp_contacts = 0;
+    std::size_t overflow = 0;
+    for (std::uint32_t i = b0; i < b1; ++i) {
+      Vec3 fi{};
+      Vec3 ti{};
+      if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow);
+      const Vec3 xi = p.position[i];
+      const double ri = p.radius[i];
+      const std::uint32_t mi = p.material[i];
+      for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
+        const std::uint32_t j = partner[k];
+        const Vec3 d = p.position[j] - xi;
+        const double dist2 = norm2(d);
+        const double rsum = ri + p.radius[j];
+        if (dist2 >= rsum * rsum) {
+          if (active[k]) {
+            states[k] = {};
+            active[k] = 0;
+          }
+          continue;
+        }
+        active[k] = 1;
+        ++pp_contacts;
+        const double dist = std::sqrt(dist2);
+        ContactGeometry g;
+        g.normal = d * (1.0 / dist);
+        g.overlap_m = rsum - dist;
+        const double rj = p.radius[j];
+        g.effective_radius_m = ri * rj / rsum;
+        g.effective_mass_kg = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+        g.lever_i = (ri - 0.5 * g.overlap_m) * g.normal;
+        const Vec3 lever_j = (-(rj - 0.5 * g.overlap_m)) * g.normal;
+        const Vec3 spin_i = cross(p.omega[i], g.lever_i);
+        const Vec3 spin_j = cross(p.omega[j], lever_j);
+        g.relative_velocity = p.velocity[i] + spin_i - p.velocity[j] - spin_j;
+        g.rolling_velocity = spin_j - spin_i;
+        g.relative_omega = p.omega[i] - p.omega[j];
+        const ContactOutput out = evaluate_contact(
+            g, materials_.particle_pair(mi, p.material[j]), models, states[k], dt);
+        const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
+        fi += out.force_on_i;
+        ti += cross(g.lever_i, lever_force) + out.couple_on_i;
+        const Vec3 tj = cross(lever_j, -lever_force) - out.couple_on_i;
+        if (j < b1) {
+          p.force[j] -= out.force_on_i;
+          p.torque[j] += tj;
+        } else {
+          spill_f[j - b1] -= out.force_on_i;
+          spill_t[j - b1] += tj;
+        }
+      }
+      p.force[i] += fi;
+      p.torque[i] += ti;
+    }
+    thread_counts_[tid * 3 + 0] = pp_contacts;
+    thread_counts_[tid * 3 + 2] = overflow;
+#pragma omp barrier
+    // Gather the spilled contributions in thread order: a fixed order for a fixed partition.
+#pragma omp for schedule(static)
+    for (long long kk = 0; kk < (long long)n; ++kk) {
+      const std::uint32_t k = std::uint32_t(kk);
+      for (int s = 0; s < t_count; ++s) {
+        const std::uint32_t lo = range_begin_[s + 1];
+        if (k < lo || k >= spill_end_particle_[s]) continue;
+        p.force[k] += spill_force_[spill_begin_[s] + (k - lo)];
+        p.torque[k] += spill_torque_[spill_begin_[s] + (k - lo)];
+      }
+    }
+  }
+
+  particle_contacts_ = 0;
+  wall_contacts_ = 0;
+  for (int t = 0; t < t_count; ++t) {
+    particle_contacts_ += thread_counts_[t * 3 + 0];
+    wall_slot_overflows_ += thread_counts_[t * 3 + 2];
+  }
+  for (std::size_t w = 0; w < n_walls; ++w) {
+    WallLoad load;
+    for (int t = 0; t < t_count; ++t) {
+      load.force_n += thread_wall_force_[t * n_walls + w];
+      load.torque_nm += thread_wall_torque_[t * n_walls + w];
+      load.contacts += thread_wall_count_[t * n_walls + w];
+    }
+    wall_contacts_ += load.contacts;
+    wall_loads_[w] = load;
+  }
+}
+
+}  // namespace plowshare::dem

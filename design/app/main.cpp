@@ -1,0 +1,45 @@
+// design-study: the plowshare design tool's one command line.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "design/GeometryCommand.h"
+
+int main(int argc, char** argv) {
+  using namespace plowshare::design;
+  CLI::App app{"design-study: design, simulate and rank plowshares for plough mixers"};
+  app.set_version_flag("--version", std::string("plowshare ") + PLOWSHARE_VERSION_TEXT);
+  app.require_subcommand(1);
+
+  GeometryRequest geometry;
+  bool list_parameters = false;
+  auto* geo = app.add_subcommand("geometry", "build a plowshare design, check it and write it");
+  geo->add_option("--preset", geometry.preset, "original | variant1 | variant2")
+      ->capture_default_str();
+  geo->add_option("--set", geometry.assignments, "override a parameter: name=value (repeatable)");
+  geo->add_option("--out", geometry.out, "output mesh: .stl (binary), .obj or .ply (labelled)");
+  geo->add_flag("--ascii", geometry.ascii, "write ASCII STL / PLY instead of binary");
+  geo->add_flag("--all-presets", geometry.all_presets,
+                "write every preset as <name>.stl and <name>.ply into --out-dir");
+  geo->add_option("--out-dir", geometry.out_dir, "folder for --all-presets");
+  geo->add_flag("--json", geometry.json, "print the metrics and checks as JSON");
+  geo->add_flag("--list-parameters", list_parameters,
+                "print every parameter with its unit, range and the preset's value");
+
+  std::string inspect_path;
+  bool inspect_json = false;
+  auto* inspect = app.add_subcommand("inspect", "metrics and validity checks of a mesh file");
+  inspect->add_option("mesh", inspect_path, "STL, OBJ or PLY file")->required();
+  inspect->add_flag("--json", inspect_json, "print one JSON object instead of a table");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (geo->parsed()) {
+    if (list_parameters) {
+      print_parameter_table(geometry.preset, std::cout);
+      return 0;
+    }
+    return run_geometry_command(geometry, std::cout, std::cerr);
+  }
+  if (inspect->parsed()) return run_inspect_command(inspect_path, inspect_json, std::cout, std::cerr);
+  return 0;
+}

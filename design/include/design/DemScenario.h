@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dem/HcpLatticeSampler.h"
+#include "dem/InflowSource.h"
+#include "dem/RandomFill.h"
+#include "dem/Result.h"
+#include "dem/RunController.h"
+#include "dem/SimulationSettings.h"
+
+namespace plowshare::design {
+
+// A lattice fill resolved from a scenario's [[insert]] kind = "hcp".
+struct DemLatticeFill {
+  dem::Region region;
+  double spacing_m = 0.0;
+  dem::ParticleSpec particle;  // radius, material, velocity
+};
+
+// Everything a DEM scenario file says, in engine terms.
+struct DemScenario {
+  dem::SimulationSettings simulation;  // explicit particles included
+  std::vector<DemLatticeFill> lattice_fills;
+  std::vector<dem::RandomFillSettings> random_fills;
+  std::vector<std::string> random_fill_locations;  // "file:line: insert[i]" for run-time errors
+  std::vector<dem::InflowSettings> inflows;
+  dem::RunSchedule schedule;
+  std::string output_path;
+  unsigned flush_every_samples = 50;
+  std::string restart_from;  // checkpoint to continue from, empty for a fresh run
+};
+
+// Parses scenario text; `source_name` is used in messages ("file:line: key: problem").
+dem::Result<DemScenario> parse_dem_scenario(const std::string& text,
+                                            const std::string& source_name,
+                                            const std::string& output_override);
+
+}  // namespace plowshare::design

@@ -1,0 +1,146 @@
+#include "PlyPatchFile.h"
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "geometry/GeometryError.h"
+
+namespace plowshare::geometry::detail {
+namespace {
+
+[[noreturn]] void fail(const std::filesystem::path& path, const std::string& why) {
+  throw GeometryError(path.string() + ": " + why);
+}
+
+template <typename T>
+void put(std::ostream& out, T value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
+
+template <typename T>
+T get(std::istream& in, const std::filesystem::path& path) {
+  T value{};
+  if (!in.read(reinterpret_cast<char*>(&value), sizeof(T))) fail(path, "truncated PLY body");
+  return value;
+}
+
+}  // namespace
+
+void write_patch_ply(const TriangleMesh& mesh, const std::filesystem::path& path, bool binary) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) fail(path, "cannot open for writing");
+  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\n";
+  out << "comment written by plowshare; face property patch indexes the names below\n";
+  for (std::size_t i = 0; i < mesh.patch_names.size(); ++i) {
+    out << "comment plowshare patch " << i << ' ' << mesh.patch_names[i] << '\n';
+  }
+  out << "element vertex " << mesh.vertices.size() << '\n'
+      << "property double x\nproperty double y\nproperty double z\n"
+      << "element face " << mesh.triangles.size() << '\n'
+      << "property list uchar uint vertex_indices\nproperty ushort patch\nend_header\n";
+  const bool labelled = mesh.is_labelled();
+  if (binary) {
+    for (const auto& v : mesh.vertices) {
+      put(out, v.x);
+      put(out, v.y);
+      put(out, v.z);
+    }
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      put<std::uint8_t>(out, 3);
+      for (auto i : mesh.triangles[f]) put<std::uint32_t>(out, i);
+      put<std::uint16_t>(out, labelled ? mesh.face_patch[f] : 0);
+    }
+  } else {
+    out.precision(17);
+    for (const auto& v : mesh.vertices) out << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+      const auto& t = mesh.triangles[f];
+      out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << ' '
+          << (labelled ? mesh.face_patch[f] : 0) << '\n';
+    }
+  }
+  if (!out) fail(path, "write failed");
+}
+
+bool is_patch_ply(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line != "ply") return false;
+  while (std::getline(in, line) && line != "end_header") {
+    if (line == "property ushort patch") return true;
+  }
+  return false;
+}
+
+TriangleMesh read_patch_ply(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open");
+  std::string line;
+  bool binary = false;
+  std::size_t vertex_count = 0, face_count = 0;
+  TriangleMesh mesh;
+  std::getline(in, line);
+  while (std::getline(in, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format") {
+      std::string kind;
+      words >> kind;
+      if (kind != "ascii" && kind != "binary_little_endian") {
+        fail(path, "PLY format '" + kind + "' not supported; expected ascii or binary_little_endian");
+      }
+      binary = kind == "binary_little_endian";
+    } else if (key == "comment") {
+      std::string tag, what;
+      std::size_t id = 0;
+      std::string name;
+      if (words >> tag >> what >> id >> name && tag == "plowshare" && what == "patch") {
+        if (mesh.patch_names.size() <= id) mesh.patch_names.resize(id + 1, "unlabelled");
+        mesh.patch_names[id] = name;
+      }
+    } else if (key == "element") {
+      std::string what;
+      std::size_t count = 0;
+      words >> what >> count;
+      (what == "vertex" ? vertex_count : face_count) = count;
+    }
+  }
+  if (line != "end_header") fail(path, "PLY header has no end_header line");
+  mesh.vertices.resize(vertex_count);
+  mesh.triangles.resize(face_count);
+  mesh.face_patch.resize(face_count);
+  for (auto& v : mesh.vertices) {
+    if (binary) {
+      v = {get<double>(in, path), get<double>(in, path), get<double>(in, path)};
+    } else if (!(in >> v.x >> v.y >> v.z)) {
+      fail(path, "truncated or malformed vertex list");
+    }
+  }
+  for (std::size_t f = 0; f < face_count; ++f) {
+    unsigned count = 0;
+    auto& t = mesh.triangles[f];
+    unsigned patch = 0;
+    if (binary) {
+      count = get<std::uint8_t>(in, path);
+      if (count != 3) fail(path, "face " + std::to_string(f) + " is not a triangle");
+      for (auto& i : t) i = get<std::uint32_t>(in, path);
+      patch = get<std::uint16_t>(in, path);
+    } else {
+      if (!(in >> count) || count != 3) fail(path, "face " + std::to_string(f) + " is not a triangle");
+      if (!(in >> t[0] >> t[1] >> t[2] >> patch)) fail(path, "truncated face list");
+    }
+    for (auto i : t) {
+      if (i >= vertex_count) {
+        fail(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(i) +
+                       " of " + std::to_string(vertex_count));
+      }
+    }
+    if (patch >= mesh.patch_names.size()) mesh.patch_names.resize(patch + 1, "unlabelled");
+    mesh.face_patch[f] = static_cast<std::uint16_t>(patch);
+  }
+  return mesh;
+}
+
+}  // namespace plowshare::geometry::detail

@@ -1,0 +1,96 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "DemTestSupport.h"
+#include "dem/RandomFill.h"
+
+namespace plowshare::dem {
+namespace {
+
+using test::test_material;
+
+std::vector<ParticleSpec> fill_box(Vec3 lo, Vec3 hi, double r, std::size_t count,
+                                   std::uint64_t seed, double speed = 0.0) {
+  RandomFillSettings f;
+  f.region.min_m = lo;
+  f.region.max_m = hi;
+  f.min_radius_m = 0.8 * r;
+  f.max_radius_m = r;
+  f.target_count = count;
+  f.seed = seed;
+  auto out = random_fill(f);
+  EXPECT_TRUE(out.ok()) << out.error();
+  UniformRandom rng(seed + 7);
+  for (auto& p : out.value())
+    p.velocity_m_s = {speed * (rng.next() - 0.5), speed * (rng.next() - 0.5),
+                      speed * (rng.next() - 0.5)};
+  return out.value();
+}
+
+SimulationSettings shaken_box(int threads) {
+  SimulationSettings s;
+  s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};
+  const double r = 1e-3;
+  s.walls = {test::box_wall({0, 0, 0}, {0.012, 0.012, 0.03}, false)};
+  s.particles = fill_box({0, 0, 0}, {0.012, 0.012, 0.03}, r, 300, 11, 0.5);
+  s.time_step_s = 5e-6;
+  s.threads = threads;
+  return s;
+}
+
+bool bitwise_equal(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+TEST(Determinism, SameThreadCountGivesBitwiseIdenticalRuns) {
+  for (int threads : {1, 2}) {
+    Simulation a = test::make_simulation(shaken_box(threads));
+    Simulation b = test::make_simulation(shaken_box(threads));
+    a.run_steps(3000);
+    b.run_steps(3000);
+    ASSERT_GT(a.neighbour_rebuilds(), 2u);
+    EXPECT_TRUE(bitwise_equal(a.particles().position, b.particles().position)) << threads;
+    EXPECT_TRUE(bitwise_equal(a.particles().omega, b.particles().omega)) << threads;
+  }
+}
+
+TEST(Determinism, ThreadCountChangesOnlyRoundOff) {
+  Simulation a = test::make_simulation(shaken_box(1));
+  Simulation b = test::make_simulation(shaken_box(2));
+  a.run_steps(200);
+  b.run_steps(200);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    worst = std::max(worst, norm(a.particles().position[i] - b.particles().position[i]));
+  EXPECT_LT(worst, 1e-9);
+}
+
+TEST(EnergyConservationSlow, FrictionlessElasticBedKeepsTotalEnergy) {
+  SimulationSettings s;
+  s.materials = {test_material(1.0, 0.0, 0.0, 1e7)};
+  s.models.damping = DampingModel::none;
+  s.models.tangential = TangentialModel::none;
+  s.models.rolling = RollingModel::none;
+  const Vec3 hi{0.01, 0.01, 0.01};
+  s.walls = {test::box_wall({0, 0, 0}, hi, false)};
+  s.particles = fill_box({0, 0, 0}, hi, 1e-3, 60, 5, 0.4);
+  s.max_impact_speed_m_s = 1.0;
+  s.time_step_s = 0.0;  // the recommended step
+  Simulation sim = test::make_simulation(s);
+  const double e0 = sim.energies().total_j();
+  double worst = 0.0;
+  std::size_t contacts = 0;
+  for (int block = 0; block < 100; ++block) {
+    sim.run_steps(1000);
+    contacts += sim.particle_contacts() + sim.wall_contacts();
+    worst = std::max(worst, std::fabs(sim.energies().total_j() - e0));
+  }
+  ASSERT_EQ(sim.step_count(), 100000u);
+  ASSERT_GT(contacts, 10u);  // the bed is really colliding
+  EXPECT_LT(worst / e0, 1e-3);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

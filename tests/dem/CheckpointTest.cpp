@@ -1,0 +1,89 @@
+#include "dem/Checkpoint.h"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "DemTestSupport.h"
+#include "dem/RandomFill.h"
+
+namespace plowshare::dem {
+namespace {
+
+SimulationSettings churning_box() {
+  SimulationSettings s;
+  s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
+  s.models.rolling = RollingModel::epsd;  // exercise the rolling history too
+  WallSettings drum;
+  drum.name = "drum";
+  drum.shape = WallShape::cylinder;
+  drum.axis_start_m = {0, 0, 0};
+  drum.axis_direction = {0, 1, 0};
+  drum.radius_m = 0.01;
+  drum.length_m = 0.01;
+  drum.rotation = RotationProfile{{0, 0, 0}, {0, 1, 0}, 0.01, 20.0, 0.0};
+  s.walls = {drum};
+  RandomFillSettings f;
+  f.region.shape = Region::Shape::cylinder;
+  f.region.axis_start_m = {0, 0, 0};
+  f.region.axis_direction = {0, 1, 0};
+  f.region.radius_m = 0.01;
+  f.region.length_m = 0.01;
+  f.min_radius_m = 0.8e-3;
+  f.max_radius_m = 1e-3;
+  f.target_count = 150;
+  s.particles = random_fill(f).value();
+  s.time_step_s = 1e-5;
+  s.threads = 2;
+  return s;
+}
+
+std::vector<Vec3> by_id(const ParticleStore& p, const std::vector<Vec3>& field) {
+  std::vector<Vec3> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = field[i];
+  return out;
+}
+
+TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_test.bin";
+  Simulation original = test::make_simulation(churning_box());
+  original.run_steps(4000);
+  ASSERT_FALSE(write_checkpoint(original, path.string()).has_value());
+  original.run_steps(4000);
+
+  Simulation restarted = test::make_simulation(churning_box());
+  ASSERT_FALSE(read_checkpoint(path.string(), restarted).has_value());
+  EXPECT_EQ(restarted.step_count(), 4000u);
+  restarted.run_steps(4000);
+
+  ASSERT_GT(original.particle_contacts(), 10u);
+  const auto a = by_id(original.particles(), original.particles().position);
+  const auto b = by_id(restarted.particles(), restarted.particles().position);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
+  const auto wa = by_id(original.particles(), original.particles().omega);
+  const auto wb = by_id(restarted.particles(), restarted.particles().omega);
+  EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(Vec3)), 0);
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, RefusesAForeignOrTruncatedFile) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_bad.bin";
+  Simulation sim = test::make_simulation(churning_box());
+  sim.run_steps(10);
+  ASSERT_FALSE(write_checkpoint(sim, path.string()).has_value());
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
+  Simulation other = test::make_simulation(churning_box());
+  const auto e = read_checkpoint(path.string(), other);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NE(e->find("truncated"), std::string::npos);
+  SimulationSettings different = churning_box();
+  different.time_step_s = 1e-6;
+  ASSERT_FALSE(write_checkpoint(sim, path.string()).has_value());
+  Simulation third = test::make_simulation(different);
+  EXPECT_TRUE(read_checkpoint(path.string(), third).has_value());
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

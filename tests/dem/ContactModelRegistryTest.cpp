@@ -1,0 +1,33 @@
+#include "dem/ContactModelRegistry.h"
+
+#include <gtest/gtest.h>
+
+namespace plowshare::dem {
+
+TEST(ContactModelRegistry, SelectsEveryRegisteredModelByName) {
+  for (const auto& entry : contact_model_table()) {
+    ContactModelSettings s;
+    ASSERT_FALSE(select_contact_model(entry.slot, entry.name, s).has_value()) << entry.name;
+    EXPECT_EQ(contact_model_name(entry.slot, s), entry.name);
+  }
+}
+
+TEST(ContactModelRegistry, UnknownNameListsChoices) {
+  ContactModelSettings s;
+  const auto e = select_contact_model(ContactSlot::rolling, "sdf", s);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NE(e->find("constant_torque"), std::string::npos);
+  EXPECT_NE(e->find("epsd"), std::string::npos);
+}
+
+TEST(ContactModelRegistry, RejectsFrictionWithoutNormalModel) {
+  ContactModelSettings s;
+  s.normal = NormalModel::none;
+  EXPECT_TRUE(s.validate().has_value());
+  s.damping = DampingModel::none;
+  s.tangential = TangentialModel::none;
+  s.rolling = RollingModel::none;
+  EXPECT_FALSE(s.validate().has_value());
+}
+
+}  // namespace plowshare::dem

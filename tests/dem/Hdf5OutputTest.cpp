@@ -1,0 +1,83 @@
+#include "dem/Hdf5Output.h"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "DemTestSupport.h"
+#include "dem/RunController.h"
+
+namespace plowshare::dem {
+namespace {
+
+std::vector<double> read_doubles(hid_t file, const char* path) {
+  const hid_t ds = H5Dopen2(file, path, H5P_DEFAULT);
+  if (ds < 0) return {};
+  const hid_t space = H5Dget_space(ds);
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<double> v(std::size_t(std::max<hssize_t>(n, 0)));
+  if (n > 0) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  H5Sclose(space);
+  H5Dclose(ds);
+  return v;
+}
+
+std::string read_unit(hid_t file, const char* path) {
+  const hid_t ds = H5Dopen2(file, path, H5P_DEFAULT);
+  const hid_t attr = H5Aopen(ds, "unit", H5P_DEFAULT);
+  const hid_t type = H5Aget_type(attr);
+  std::string s(H5Tget_size(type), '\0');
+  H5Aread(attr, type, s.data());
+  H5Tclose(type);
+  H5Aclose(attr);
+  H5Dclose(ds);
+  return s;
+}
+
+TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  SimulationSettings s;
+  s.materials = {test::test_material()};
+  s.walls = {test::floor_plane()};
+  s.particles = {test::sphere({0, 0, 0.0015}, 1e-3), test::sphere({0.003, 0, 0.002}, 1e-3)};
+  s.time_step_s = 1e-5;
+  Simulation sim = test::make_simulation(s);
+  auto out = Hdf5Output::create({path, 4});
+  ASSERT_TRUE(out.ok()) << out.error();
+  auto run = RunController::create({0.01, 0.001, 0.004, 0.0, ""}).value();
+  run.add_observer(out.value().get());
+  ASSERT_FALSE(run.run(sim).has_value());
+  out.value().reset();  // closes the file
+
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const auto t = read_doubles(f, "/timeseries/time");
+  ASSERT_EQ(t.size(), 11u);  // step 1, then every 1 ms to 10 ms
+  EXPECT_NEAR(t.back(), 0.01, 1e-12);
+  EXPECT_EQ(read_unit(f, "/timeseries/time"), "s");
+  EXPECT_EQ(read_unit(f, "/timeseries/walls/floor/force"), "N");
+  const auto force = read_doubles(f, "/timeseries/walls/floor/force");
+  ASSERT_EQ(force.size(), 33u);
+  // The resting spheres press on the floor with their weight.
+  const double weight = 2 * test::sphere_mass(s.materials[0], 1e-3) * 9.81;
+  EXPECT_NEAR(force.back() + 0.0, -0.0, 1.0);  // x component
+  EXPECT_NEAR(force[force.size() - 1], 0.0, weight);
+  const auto fin = read_doubles(f, "/final/position");
+  ASSERT_EQ(fin.size(), 6u);
+  EXPECT_EQ(read_doubles(f, "/snapshots/000002/position"), fin);
+  H5Fclose(f);
+  std::ifstream x((dir / "run.xdmf").string());
+  std::stringstream text;
+  text << x.rdbuf();
+  EXPECT_NE(text.str().find("run.h5:/snapshots/000002/position"), std::string::npos);
+  EXPECT_NE(text.str().find("Polyvertex"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

@@ -1,0 +1,125 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "DemTestSupport.h"
+#include "dem/RandomFill.h"
+
+namespace plowshare::dem {
+namespace {
+
+using test::test_material;
+
+constexpr double kR = 1e-3;
+
+std::vector<ParticleSpec> loose_fill(Vec3 lo, Vec3 hi, std::size_t n, std::uint64_t seed) {
+  RandomFillSettings f;
+  f.region.min_m = lo;
+  f.region.max_m = hi;
+  f.min_radius_m = kR;
+  f.max_radius_m = kR;
+  f.target_count = n;
+  f.seed = seed;
+  auto out = random_fill(f);
+  EXPECT_TRUE(out.ok()) << out.error();
+  return out.value();
+}
+
+SimulationSettings bed_settings(double mu, double crr) {
+  SimulationSettings s;
+  s.materials = {test_material(0.5, mu, crr, 5e6)};
+  s.time_step_s = 1e-5;
+  s.threads = 2;
+  return s;
+}
+
+// Fraction of a grid of sample points inside spheres, in the box [lo, hi].
+double solid_fraction(const ParticleStore& p, Vec3 lo, Vec3 hi) {
+  const int n = 30;
+  std::size_t inside = 0, total = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vec3 x{lo.x + (i + 0.5) / n * (hi.x - lo.x), lo.y + (j + 0.5) / n * (hi.y - lo.y),
+                     lo.z + (k + 0.5) / n * (hi.z - lo.z)};
+        ++total;
+        for (std::size_t q = 0; q < p.size(); ++q)
+          if (norm2(p.position[q] - x) < p.radius[q] * p.radius[q]) {
+            ++inside;
+            break;
+          }
+      }
+  return double(inside) / double(total);
+}
+
+TEST(PouredBedSlow, SolidFractionIsInTheRandomPackingRange) {
+  SimulationSettings s = bed_settings(0.3, 0.0);
+  const double w = 24 * kR;
+  s.walls = {test::box_wall({0, 0, 0}, {w, w, 0.2}, true)};
+  s.particles = loose_fill({0, 0, 0}, {w, w, 0.06}, 2200, 3);
+  Simulation sim = test::make_simulation(s);
+  sim.run_steps(25000);
+  double top = 0.0;
+  for (const auto& x : sim.particles().position) top = std::max(top, x.z);
+  const double m = 4 * kR;  // stay clear of the walls and the free surface
+  ASSERT_GT(top - 3 * m, 2 * m);
+  const double phi = solid_fraction(sim.particles(), {m, m, m}, {w - m, w - m, top - 2 * m});
+  std::printf("poured bed solid fraction %.4f\n", phi);
+  EXPECT_GE(phi, 0.56);
+  EXPECT_LE(phi, 0.64);
+}
+
+// Column collapse in a slot: settle behind a gate, remove it, measure the slope of the heap.
+double repose_angle_deg(double mu, double crr) {
+  SimulationSettings s = bed_settings(mu, crr);
+  const double depth = 8 * kR, width = 16 * kR, length = 70 * kR;
+  WallSettings slot = test::box_wall({0, 0, 0}, {length, depth, 1.0}, true);
+  WallSettings gate;
+  gate.name = "gate";
+  gate.point_m = {width, 0, 0};
+  gate.normal = {-1, 0, 0};
+  s.walls = {slot, gate};
+  s.particles = loose_fill({0, 0, 0}, {width, depth, 0.12}, 1000, 9);
+  Simulation sim = test::make_simulation(s);
+  sim.run_steps(14000);
+  sim.set_wall_enabled(1, false);
+  sim.run_steps(26000);
+  // Height profile in bins of one diameter along x.
+  const int bins = int(length / (2 * kR));
+  std::vector<double> h(bins, 0.0);
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int b = std::clamp(int(p.position[i].x / (2 * kR)), 0, bins - 1);
+    h[b] = std::max(h[b], p.position[i].z + p.radius[i]);
+  }
+  const double h_max = *std::max_element(h.begin(), h.end());
+  // Least-squares slope over the bins between 20% and 80% of the height.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (int b = 0; b < bins; ++b) {
+    if (h[b] < 0.2 * h_max || h[b] > 0.8 * h_max) continue;
+    const double x = (b + 0.5) * 2 * kR;
+    sx += x;
+    sy += h[b];
+    sxx += x * x;
+    sxy += x * h[b];
+    ++n;
+  }
+  EXPECT_GE(n, 3);
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return std::atan(-slope) * 180.0 / std::numbers::pi;
+}
+
+TEST(PouredBedSlow, ReposeAngleGrowsWithFrictionAndRollingResistance) {
+  const double low = repose_angle_deg(0.3, 0.0);
+  const double high = repose_angle_deg(0.6, 0.3);
+  std::printf("repose angle: mu 0.3 / Crr 0 -> %.1f deg, mu 0.6 / Crr 0.3 -> %.1f deg\n", low, high);
+  EXPECT_GT(low, 1.0);
+  EXPECT_LT(high, 60.0);
+  EXPECT_GT(high, low + 8.0);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

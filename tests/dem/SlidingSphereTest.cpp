@@ -1,0 +1,129 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "DemTestSupport.h"
+
+namespace plowshare::dem {
+namespace {
+
+using test::sphere;
+using test::test_material;
+
+constexpr double kR = 2e-3;
+constexpr double kG = 9.81;
+
+struct RestingSphere {
+  Simulation sim;
+  double lever_m;  // centre to contact point
+};
+
+// A sphere resting on the floor at its static overlap, already past the rolling gate.
+RestingSphere resting_sphere(const Material& m, RollingModel rolling) {
+  SimulationSettings s;
+  s.materials = {m};
+  s.models.rolling = rolling;
+  s.models.damping = DampingModel::restitution_exact;
+  s.walls = {test::floor_plane()};
+  const double e_star = 1.0 / (2.0 * (1 - 0.09) / m.youngs_modulus_pa);
+  const double delta = test::resting_overlap(e_star, kR, test::sphere_mass(m, kR) * kG);
+  s.particles = {sphere({0, 0, kR - delta}, kR)};
+  s.time_step_s = 2e-6;
+  Simulation sim = test::make_simulation(s);
+  sim.run_steps(2000);  // contact age well past the gate
+  return {std::move(sim), kR - 0.5 * delta};
+}
+
+TEST(SlidingSphere, SwitchesToRollingAtFiveSeventhsAtTheTheoreticalTime) {
+  const double mu = 0.3;
+  const double v0 = 0.5;
+  auto rs = resting_sphere(test_material(0.5, mu, 0.0, 1e8), RollingModel::none);
+  Simulation& sim = rs.sim;
+  sim.mutable_particles().velocity[0] = {v0, 0, 0};
+  const double t0 = sim.time_s();
+  double prev_slip = v0, prev_t = t0, prev_v = v0;
+  double t_roll = -1.0, v_roll = 0.0;
+  for (int k = 0; k < 200000 && t_roll < 0; ++k) {
+    sim.step();
+    const auto& p = sim.particles();
+    const double slip = p.velocity[0].x - p.omega[0].y * rs.lever_m;
+    if (slip <= 0.0) {
+      const double f = prev_slip / (prev_slip - slip);
+      t_roll = prev_t + f * (sim.time_s() - prev_t) - t0;
+      v_roll = prev_v + f * (p.velocity[0].x - prev_v);
+    }
+    prev_slip = slip;
+    prev_t = sim.time_s();
+    prev_v = p.velocity[0].x;
+  }
+  const double t_theory = 2.0 * v0 / (7.0 * mu * kG);
+  ASSERT_GT(t_roll, 0.0);
+  EXPECT_NEAR(t_roll / t_theory, 1.0, 0.01);
+  EXPECT_NEAR(v_roll / (5.0 / 7.0 * v0), 1.0, 0.01);
+}
+
+// Rolls a sphere from v0 and returns the distance to the first stop.
+double stopping_distance(Simulation& sim, double v0, double lever) {
+  auto& p = sim.mutable_particles();
+  p.velocity[0] = {v0, 0, 0};
+  p.omega[0] = {0, v0 / lever, 0};
+  const double x0 = sim.particles().position[0].x;
+  double prev_x = x0, prev_v = v0;
+  for (int k = 0; k < 2000000; ++k) {
+    sim.step();
+    const auto& q = sim.particles();
+    if (q.velocity[0].x <= 0.0) {
+      const double f = prev_v / (prev_v - q.velocity[0].x);
+      return prev_x + f * (q.position[0].x - prev_x) - x0;
+    }
+    prev_x = q.position[0].x;
+    prev_v = q.velocity[0].x;
+  }
+  return -1.0;
+}
+
+// Rolling without slip under a resisting couple M: (m rho^2 + I) dw/dt = -M with v = w rho,
+// so a = M rho / (m rho^2 + I) and s = v0^2 / (2 a).
+double predicted_distance(const Material& m, double couple, double rho, double v0) {
+  const double mass = test::sphere_mass(m, kR);
+  const double inertia = 0.4 * mass * kR * kR;
+  const double a = couple * rho / (mass * rho * rho + inertia);
+  return v0 * v0 / (2.0 * a);
+}
+
+TEST(RollingResistance, ConstantTorqueStoppingDistanceMatchesModel) {
+  const double crr = 0.1, v0 = 0.1;
+  const Material m = test_material(0.5, 0.8, crr, 1e8);
+  auto rs = resting_sphere(m, RollingModel::constant_torque);
+  const double s = stopping_distance(rs.sim, v0, rs.lever_m);
+  const double weight = test::sphere_mass(m, kR) * kG;
+  // The paper's engine applies Crr |F_n| at the contact point: lever = centre to contact.
+  EXPECT_NEAR(s / predicted_distance(m, crr * weight * rs.lever_m, rs.lever_m, v0), 1.0, 0.02);
+}
+
+TEST(RollingResistance, EpsdStoppingDistanceMatchesModel) {
+  const double crr = 0.1, v0 = 0.1;
+  const Material m = test_material(0.5, 0.8, crr, 1e8);
+  auto rs = resting_sphere(m, RollingModel::epsd);
+  const double s = stopping_distance(rs.sim, v0, rs.lever_m);
+  const double weight = test::sphere_mass(m, kR) * kG;
+  // The plastic limit is Crr R* |F_n| with R* = R against a wall.
+  EXPECT_NEAR(s / predicted_distance(m, crr * weight * kR, rs.lever_m, v0), 1.0, 0.02);
+}
+
+TEST(RollingResistance, ConstantTorqueWaitsForTheCollisionTime) {
+  // Fresh contact: within the gate the spin is not resisted.
+  const Material m = test_material(0.5, 0.0, 0.3, 1e8);
+  SimulationSettings s;
+  s.materials = {m};
+  s.gravity_m_s2 = {};
+  s.walls = {test::floor_plane()};
+  s.particles = {sphere({0, 0, kR * 0.999}, kR, {}, {0, 100, 0})};
+  s.time_step_s = 1e-7;
+  Simulation sim = test::make_simulation(s);
+  sim.step();
+  EXPECT_EQ(sim.particles().torque[0].y, 0.0);
+}
+
+}  // namespace
+}  // namespace plowshare::dem
