@@ -5,6 +5,8 @@
 //   dem_box_bench [N=20000] [timed_steps=5000] [threads=1,2] [settle_s=0.4] [skin_m=0.001]
 #include <omp.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +23,12 @@
 using namespace plowshare::dem;
 
 namespace {
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 double resident_megabytes() {
   std::ifstream f("/proc/self/status");
@@ -103,19 +111,21 @@ int main(int argc, char** argv) {
   Simulation timed = std::move(Simulation::create(m)).value();
   timed.restore_state(sim.particles(), 0, sim.keyed_contacts());
   std::printf("particles threads steps seconds particle_steps_per_s contacts_per_particle "
-              "engine_bytes_per_particle rss_mb rebuilds pairs_per_particle\n");
+              "engine_bytes_per_particle rss_mb rebuilds pairs_per_particle cpu_seconds\n");
   for (int threads : thread_counts) {
     timed.set_threads(threads);
     timed.run_steps(200);
     const std::size_t rebuilds0 = timed.neighbour_rebuilds();
     const auto a = std::chrono::steady_clock::now();
+    const double cpu0 = cpu_seconds();
     timed.run_steps(timed_steps);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+    const double cpu = cpu_seconds() - cpu0;
     const double zpp = 2.0 * double(timed.particle_contacts()) / double(n);
-    std::printf("%zu %d %llu %.3f %.4g %.3f %.0f %.1f %zu %.2f\n", n, threads,
+    std::printf("%zu %d %llu %.3f %.4g %.3f %.0f %.1f %zu %.2f %.3f\n", n, threads,
                 (unsigned long long)timed_steps, secs, double(n) * timed_steps / secs, zpp,
                 double(timed.memory_bytes()) / double(n), resident_megabytes(),
-                timed.neighbour_rebuilds() - rebuilds0, double(timed.pair_count()) / double(n));
+                timed.neighbour_rebuilds() - rebuilds0, double(timed.pair_count()) / double(n), cpu);
     std::fflush(stdout);
   }
   return 0;

@@ -99,9 +99,12 @@ ErrorText Simulation::add_particles(std::span<const ParticleSpec> specs) {
       if (!(settings_.skin_m > 0.0)) skin_m_ = std::max(skin_m_, 0.5 * max_radius_m_);
     }
     particles_.push_back(s, materials_.material(s.material).density_kg_m3, next_id_++);
+    reference_position_.push_back(s.position_m);
   }
+  // The forces of the others stay valid: new particles start with zero force, exact for the
+  // non-overlapping insertions of the samplers. Recomputing would advance every contact's
+  // history a second time within the same step.
   rebuild_requested_ = true;
-  forces_valid_ = false;
   return std::nullopt;
 }
 
@@ -141,6 +144,7 @@ void Simulation::rebuild() {
   neighbors_.rebuild(particles_, skin_m_, threads_, order_);
   history_.import_keyed(keyed, neighbors_, particles_, next_id_);
   reference_position_ = particles_.position;
+  find_face_candidates();
 
   // Partition by work (pairs plus a per-particle share) so threads finish together.
   const std::size_t n = particles_.size();
@@ -172,10 +176,30 @@ void Simulation::rebuild() {
   ++rebuilds_;
 }
 
+void Simulation::find_face_candidates() {
+  const std::size_t n = particles_.size();
+  face_candidates_.assign(n, 0);
+  check_all_faces_ = faces_.size() > 32;
+  moving_face_bits_ = 0;
+  if (check_all_faces_) return;
+  for (std::size_t f = 0; f < faces_.size(); ++f)
+    if (settings_.walls[faces_[f].wall].rotation) moving_face_bits_ |= 1u << f;
+  const long long nn = (long long)n;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (long long i = 0; i < nn; ++i) {
+    // A particle moves less than skin/2 before the next rebuild.
+    const double reach = particles_.radius[i] + skin_m_;
+    std::uint32_t bits = 0;
+    for (std::size_t f = 0; f < faces_.size(); ++f)
+      if (face_within_reach(faces_[f], particles_.position[i], reach)) bits |= 1u << f;
+    face_candidates_[i] = bits;
+  }
+}
+
 void Simulation::ensure_forces() {
   if (forces_valid_) return;
   if (rebuild_requested_) rebuild();
-  compute_forces();
+  compute_forces(0.0);
   forces_valid_ = true;
 }
 
@@ -196,7 +220,7 @@ void Simulation::step() {
   }
   ++step_count_;
   if (rebuild_requested_ || 4.0 * max_d2 > skin_m_ * skin_m_) rebuild();
-  compute_forces();
+  compute_forces(dt);
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (long long i = 0; i < n; ++i) {
     p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);

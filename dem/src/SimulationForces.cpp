@@ -16,7 +16,10 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
   WallContactSlot* slots = const_cast<WallContactSlot*>(&p.wall_slots[i * kWallSlots]);
   std::uint8_t& mask = const_cast<std::uint8_t&>(p.wall_slot_mask[i]);
   std::uint8_t seen = 0;
+  const std::uint32_t candidates = face_candidates_[i] | moving_face_bits_;
+  if (candidates == 0 && mask == 0 && !check_all_faces_) return;
   for (std::size_t fi = 0; fi < faces_.size(); ++fi) {
+    if (!check_all_faces_ && !(candidates >> fi & 1u)) continue;
     const WallFace& face = faces_[fi];
     const std::uint8_t mode = face_mode_[fi];
     if (mode == kFaceOff) continue;
@@ -69,7 +72,7 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
       ++overflow;
     const PairCoefficients& c =
         materials_.wall_pair(p.material[i], settings_.walls[w].material);
-    const ContactOutput out = evaluate_contact(g, c, settings_.models, state, dt_s_);
+    const ContactOutput out = evaluate_contact(g, c, settings_.models, state, history_dt_s_);
     const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
     f += out.force_on_i;
     t += cross(g.lever_i, lever_force) + out.couple_on_i;
@@ -85,7 +88,8 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
   }
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double history_dt_s) {
+  history_dt_s_ = history_dt_s;
   ParticleStore& p = particles_;
   const std::size_t n = p.size();
   const std::size_t n_walls = settings_.walls.size();
@@ -119,7 +123,7 @@ void Simulation::compute_forces() {
   std::vector<ContactState>& states = history_.states();
   std::vector<std::uint8_t>& active = history_.active();
   const ContactModelSettings& models = settings_.models;
-  const double dt = dt_s_;
+  const double dt = history_dt_s;
 
 #pragma omp parallel num_threads(t_count)
   {

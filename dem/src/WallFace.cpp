@@ -46,6 +46,18 @@ bool face_distance(const WallFace& f, const Vec3& p, FaceDistance& out) {
   return false;
 }
 
+bool face_within_reach(const WallFace& f, const Vec3& p, double reach) {
+  switch (f.kind) {
+    case FaceKind::plane: return std::fabs(dot(p - f.point_m, f.direction)) < reach;
+    case FaceKind::cylinder_inner: {
+      const Vec3 d = p - f.point_m;
+      const double rho = norm(d - dot(d, f.direction) * f.direction);
+      return std::fabs(f.radius_m - rho) < reach;
+    }
+  }
+  return true;
+}
+
 std::vector<WallFace> make_faces(const WallSettings& w, std::uint32_t index) {
   std::vector<WallFace> faces;
   switch (w.shape) {

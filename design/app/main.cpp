@@ -2,13 +2,20 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "design/DemScenarioRunner.h"
 #include "design/GeometryCommand.h"
+#include "design/StudyRunner.h"
 
 int main(int argc, char** argv) {
   using namespace plowshare::design;
   CLI::App app{"design-study: design, simulate and rank plowshares for plough mixers"};
   app.set_version_flag("--version", std::string("plowshare ") + PLOWSHARE_VERSION_TEXT);
-  app.require_subcommand(1);
+  app.require_subcommand(0, 1);
+
+  std::string study_path;
+  std::string study_out;
+  app.add_option("study", study_path, "study file (sweep.toml) to run");
+  app.add_option("--out", study_out, "output folder of the study (overrides [study] output_folder)");
 
   GeometryRequest geometry;
   bool list_parameters = false;
@@ -31,6 +38,11 @@ int main(int argc, char** argv) {
   inspect->add_option("mesh", inspect_path, "STL, OBJ or PLY file")->required();
   inspect->add_flag("--json", inspect_json, "print one JSON object instead of a table");
 
+  std::string scenario_path, scenario_out;
+  auto* dem = app.add_subcommand("dem", "run a generic DEM scenario (docs/dem-scenario.md)");
+  dem->add_option("scenario", scenario_path, "scenario TOML file")->required();
+  dem->add_option("--out", scenario_out, "output .h5 file or folder");
+
   CLI11_PARSE(app, argc, argv);
 
   if (geo->parsed()) {
@@ -41,5 +53,12 @@ int main(int argc, char** argv) {
     return run_geometry_command(geometry, std::cout, std::cerr);
   }
   if (inspect->parsed()) return run_inspect_command(inspect_path, inspect_json, std::cout, std::cerr);
-  return 0;
+  if (dem->parsed()) return run_dem_scenario_file(scenario_path, scenario_out, std::cout);
+  if (!study_path.empty()) {
+    StudyRunOptions options;
+    options.output_override = study_out;
+    return run_study(study_path, options, std::cout, std::cerr);
+  }
+  std::cout << app.help();
+  return 2;
 }

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "DemTestSupport.h"
+#include "dem/InflowSource.h"
 #include "dem/RandomFill.h"
 
 namespace plowshare::dem {
@@ -64,6 +65,43 @@ TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
   const auto wa = by_id(original.particles(), original.particles().omega);
   const auto wb = by_id(restarted.particles(), restarted.particles().omega);
   EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(Vec3)), 0);
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, InflowContinuesIdenticallyAfterRestart) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_inflow.bin";
+  SimulationSettings s;
+  s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
+  s.walls = {test::box_wall({-0.02, -0.02, 0}, {0.02, 0.02, 0.1}, true)};
+  s.expected_min_radius_m = 0.9e-3;
+  s.expected_max_radius_m = 1e-3;
+  s.time_step_s = 1e-5;
+  InflowSettings in;
+  in.region.min_m = {-0.015, -0.015, 0.03};
+  in.region.max_m = {0.015, 0.015, 0.035};
+  in.mass_rate_kg_s = 0.01;
+  in.min_radius_m = 0.9e-3;
+  in.max_radius_m = 1e-3;
+  in.velocity_m_s = {0, 0, -0.3};
+  const InflowSource source = InflowSource::create(in).value();
+  auto advance = [&](Simulation& sim, int steps) {
+    for (int k = 0; k < steps; ++k) {
+      sim.step();
+      source.apply(sim);
+    }
+  };
+  Simulation original = test::make_simulation(s);
+  advance(original, 3000);
+  ASSERT_FALSE(write_checkpoint(original, path.string()).has_value());
+  advance(original, 3000);
+  Simulation restarted = test::make_simulation(s);
+  ASSERT_FALSE(read_checkpoint(path.string(), restarted).has_value());
+  advance(restarted, 3000);
+  ASSERT_EQ(original.particles().size(), restarted.particles().size());
+  ASSERT_GT(original.particles().size(), 50u);
+  const auto a = by_id(original.particles(), original.particles().position);
+  const auto b = by_id(restarted.particles(), restarted.particles().position);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
   std::filesystem::remove(path);
 }
 

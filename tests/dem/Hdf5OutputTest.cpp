@@ -63,10 +63,8 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   EXPECT_EQ(read_unit(f, "/timeseries/walls/floor/force"), "N");
   const auto force = read_doubles(f, "/timeseries/walls/floor/force");
   ASSERT_EQ(force.size(), 33u);
-  // The resting spheres press on the floor with their weight.
-  const double weight = 2 * test::sphere_mass(s.materials[0], 1e-3) * 9.81;
-  EXPECT_NEAR(force.back() + 0.0, -0.0, 1.0);  // x component
-  EXPECT_NEAR(force[force.size() - 1], 0.0, weight);
+  // Rows are (Fx, Fy, Fz); the spheres fall onto the floor: Fz <= 0 on the floor.
+  EXPECT_LE(force[force.size() - 1], 0.0);
   const auto fin = read_doubles(f, "/final/position");
   ASSERT_EQ(fin.size(), 6u);
   EXPECT_EQ(read_doubles(f, "/snapshots/000002/position"), fin);
@@ -77,6 +75,34 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   EXPECT_NE(text.str().find("run.h5:/snapshots/000002/position"), std::string::npos);
   EXPECT_NE(text.str().find("Polyvertex"), std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace plowshare::dem
+
+#include "dem/TimeSeriesRecorder.h"
+
+namespace plowshare::dem {
+namespace {
+
+TEST(TimeSeriesRecorder, FloorCarriesTheWeightOfASettledPair) {
+  SimulationSettings s;
+  s.materials = {test::test_material(0.3, 0.5, 0.0, 1e7)};
+  s.walls = {test::floor_plane()};
+  s.particles = {test::sphere({0, 0, 0.0012}, 1e-3), test::sphere({0.003, 0, 0.0015}, 1e-3)};
+  s.time_step_s = 1e-5;
+  Simulation sim = test::make_simulation(s);
+  TimeSeriesRecorder recorder;
+  auto run = RunController::create({0.2, 0.01, 0.0, 0.0, ""}).value();
+  run.add_observer(&recorder);
+  ASSERT_FALSE(run.run(sim).has_value());
+  ASSERT_EQ(recorder.samples().size(), 21u);
+  const auto& last = recorder.samples().back();
+  EXPECT_NEAR(last.time_s, 0.2, 1e-12);
+  const double weight = 2 * test::sphere_mass(s.materials[0], 1e-3) * 9.81;
+  // The particles push the floor down with their weight.
+  EXPECT_NEAR(last.walls[0].force_n.z / -weight, 1.0, 1e-3);
+  EXPECT_EQ(last.wall_contacts, 2u);
 }
 
 }  // namespace

@@ -17,8 +17,14 @@ using namespace plowshare::geometry;
 namespace fs = std::filesystem;
 
 namespace {
+// One folder per test: ctest runs tests in parallel processes.
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "plowshare-geometry-tests";
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string test = std::string(info->test_suite_name()) + "." + info->name();
+  for (auto& c : test) {
+    if (c == '/') c = '_';
+  }
+  const fs::path dir = fs::temp_directory_path() / "plowshare-geometry-tests" / test;
   fs::create_directories(dir);
   return dir / name;
 }

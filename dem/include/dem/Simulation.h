@@ -33,7 +33,8 @@ class Simulation {
  public:
   static Result<Simulation> create(const SimulationSettings& settings);
 
-  // Validated append; forces a neighbour rebuild before the next step.
+  // Validated append (no overlap check: samplers place them apart); the list is rebuilt at
+  // the next step.
   ErrorText add_particles(std::span<const ParticleSpec> specs);
   void step();
   void run_steps(std::uint64_t n);
@@ -77,7 +78,8 @@ class Simulation {
  private:
   void rebuild();
   void ensure_forces();
-  void compute_forces();
+  // history_dt_s: how far contact histories advance (0 when re-evaluating the same instant).
+  void compute_forces(double history_dt_s);
   void evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force, Vec3* wall_torque,
                       unsigned* wall_count, std::size_t& overflow) const;
   ErrorText check_particle(const ParticleSpec& s) const;
@@ -90,6 +92,12 @@ class Simulation {
   std::vector<WallFace> faces_;
   enum : std::uint8_t { kFaceOff, kFaceStaticPlane, kFaceStatic, kFaceMoving };
   std::vector<std::uint8_t> face_mode_;  // refreshed before every force evaluation
+  // Per particle, bit f set when fixed face f is within reach since the last rebuild (faces
+  // beyond the 32nd and moving faces are always checked).
+  std::vector<std::uint32_t> face_candidates_;
+  std::uint32_t moving_face_bits_ = 0;
+  bool check_all_faces_ = false;
+  void find_face_candidates();
   std::vector<bool> wall_enabled_;
   std::vector<WallLoad> wall_loads_;
   // Per-step wall kinematics (rest-to-world rotation, angular velocity vector).
@@ -114,6 +122,7 @@ class Simulation {
   TimeStepAdvice advice_;
   std::vector<std::string> warnings_;
   double dt_s_ = 0.0;
+  double history_dt_s_ = 0.0;
   double start_time_s_ = 0.0;
   double skin_m_ = 0.0;
   double max_radius_m_ = 0.0;

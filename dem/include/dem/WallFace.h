@@ -33,6 +33,10 @@ struct FaceDistance {
 };
 bool face_distance(const WallFace& face, const Vec3& p, FaceDistance& out);
 
+// Conservative test used at neighbour rebuilds: false only when no point within `reach` of p
+// can touch the face (disc and length bounds ignored).
+bool face_within_reach(const WallFace& face, const Vec3& p, double reach);
+
 std::vector<WallFace> make_faces(const WallSettings& wall, std::uint32_t wall_index);
 
 }  // namespace plowshare::dem

@@ -1,0 +1,31 @@
+#pragma once
+// Powders as the paper calibrated them (Appendix A), and the library a study picks from.
+#include <string>
+#include <vector>
+
+namespace plowshare::design {
+
+enum class GrainShape { sphere, corn_starch_clump };
+
+struct PowderMaterial {
+  std::string name;
+  GrainShape shape = GrainShape::sphere;
+  double density_kg_m3 = 0.0;
+  double youngs_modulus_pa = 0.0;
+  double poisson_ratio = 0.3;
+  double restitution = 0.5;         // particle-particle
+  double friction = 0.5;            // particle-particle static friction
+  double rolling_resistance = 0.0;  // particle-particle Crr
+  double wall_restitution = 0.5;    // particle-steel
+  double wall_friction = 0.5;       // particle-steel
+  // The paper gives no particle-steel rolling resistance; the library uses the
+  // particle-particle value (as the LIGGGHTS peer decks do) and says so.
+  double wall_rolling_resistance = 0.0;
+};
+
+// baking_soda and corn_starch, Tables A.6 and A.7.
+const std::vector<PowderMaterial>& powder_library();
+// Throws std::invalid_argument naming the known materials.
+const PowderMaterial& library_powder(const std::string& name);
+
+}  // namespace plowshare::design

@@ -1,0 +1,75 @@
+#pragma once
+// A design study as written in sweep.toml, resolved: every design expanded (presets with
+// overrides, imported meshes, families), every key checked. docs/study-file.md documents the
+// keys with their units.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "design/ParetoRanking.h"
+#include "design/PowderMaterial.h"
+#include "geometry/PlowshareParameters.h"
+
+namespace plowshare::design {
+
+// "file:line: key: problem".
+struct StudyFileError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct StudyDesign {
+  std::string name;
+  bool imported = false;                    // true: mesh_path, false: preset + overrides
+  std::string preset;
+  std::vector<std::string> overrides;       // "name=value", in order
+  geometry::PlowshareParameters parameters; // resolved (presets only)
+  std::filesystem::path mesh_path;          // imported, absolute
+  std::string origin;                       // "file:line" it came from
+};
+
+struct CellSettings {
+  double drum_radius_m = 0.25;
+  double drum_length_m = 0.40;
+  double bulk_fill_fraction = 0.33;  // of the drum volume, at the powder's bulk density
+  double fill_mass_kg = 0.0;         // > 0 replaces the fill fraction
+  double shaft_acceleration_rad_s2 = 9.4248;
+  double shaft_speed_rad_s = 18.8496;
+};
+
+struct FidelitySettings {
+  double particle_radius_m = 0.005;
+  double duration_s = 4.0;
+  int revolutions_averaged = 3;
+  double output_interval_s = 0.001;
+  double snapshot_interval_s = 0.05;
+};
+
+struct PromotionSettings {
+  int count = 1;
+  std::string criterion = "force_per_moment_at_bottom_1_m";
+};
+
+struct StudyFile {
+  std::filesystem::path path;
+  std::string name;
+  std::filesystem::path output_dir;
+  int threads = 0;  // 0: all cores
+  PowderMaterial material;
+  CellSettings cell;
+  FidelitySettings fidelity;
+  std::vector<StudyDesign> designs;
+  std::vector<Objective> objectives;
+  std::string sort_by = "force_per_moment_at_bottom_1_m";
+  PromotionSettings promotion;
+};
+
+// Metric names a study may rank or promote by.
+const std::vector<std::string>& rankable_metric_names();
+
+// Reads and validates; throws StudyFileError. A relative output folder or mesh path is taken
+// relative to the study file's folder.
+StudyFile read_study_file(const std::filesystem::path& path);
+
+}  // namespace plowshare::design
