@@ -26,8 +26,10 @@ std::string lower_extension(const fs::path& path) {
 }
 
 // One assimp mesh per patch, each with a material named after the patch: OBJ keeps the
-// labels as materials, STL simply concatenates the meshes.
-std::unique_ptr<aiScene> to_scene(const TriangleMesh& mesh) {
+// labels as materials, STL simply concatenates the meshes. For STL every face gets its own
+// three vertices carrying the face normal: assimp's STL writer averages vertex normals into
+// the facet normal, and shared vertices would give smoothed, wrong facet normals.
+std::unique_ptr<aiScene> to_scene(const TriangleMesh& mesh, bool facet_normals) {
   auto scene = std::make_unique<aiScene>();
   const std::size_t patches = mesh.is_labelled() ? mesh.patch_names.size() : 1;
   std::vector<std::vector<std::size_t>> faces_of(patches);
@@ -56,6 +58,35 @@ std::unique_ptr<aiScene> to_scene(const TriangleMesh& mesh) {
     part->mMaterialIndex = static_cast<unsigned>(k);
     part->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
     const auto& faces = faces_of[p];
+    if (facet_normals) {
+      part->mNumVertices = static_cast<unsigned>(3 * faces.size());
+      part->mVertices = new aiVector3D[3 * faces.size()];
+      part->mNormals = new aiVector3D[3 * faces.size()];
+      part->mNumFaces = static_cast<unsigned>(faces.size());
+      part->mFaces = new aiFace[faces.size()];
+      for (std::size_t i = 0; i < faces.size(); ++i) {
+        const auto& t = mesh.triangles[faces[i]];
+        const Vec3 n = cross(mesh.vertices[t[1]] - mesh.vertices[t[0]],
+                             mesh.vertices[t[2]] - mesh.vertices[t[0]]);
+        const double len = norm(n);
+        const Vec3 u = len > 0.0 ? n / len : Vec3{};
+        auto& face = part->mFaces[i];
+        face.mNumIndices = 3;
+        face.mIndices = new unsigned[3];
+        for (int c = 0; c < 3; ++c) {
+          const auto& v = mesh.vertices[t[c]];
+          const unsigned slot = static_cast<unsigned>(3 * i + c);
+          part->mVertices[slot] = aiVector3D(static_cast<ai_real>(v.x), static_cast<ai_real>(v.y),
+                                          static_cast<ai_real>(v.z));
+          part->mNormals[slot] = aiVector3D(static_cast<ai_real>(u.x), static_cast<ai_real>(u.y),
+                                         static_cast<ai_real>(u.z));
+          face.mIndices[c] = slot;
+        }
+      }
+      scene->mMeshes[k] = part;
+      scene->mRootNode->mMeshes[k] = static_cast<unsigned>(k);
+      continue;
+    }
     std::vector<std::int64_t> local(mesh.vertices.size(), -1);
     std::vector<std::uint32_t> globals;
     for (auto f : faces) {
@@ -90,7 +121,8 @@ std::unique_ptr<aiScene> to_scene(const TriangleMesh& mesh) {
 }
 
 void export_with_assimp(const TriangleMesh& mesh, const fs::path& path, const char* format_id) {
-  auto scene = to_scene(mesh);
+  const std::string id = format_id;
+  auto scene = to_scene(mesh, id == "stl" || id == "stlb");
   Assimp::Exporter exporter;
   if (exporter.Export(scene.get(), format_id, path.string()) != aiReturn_SUCCESS) {
     throw GeometryError(path.string() + ": writing failed: " + exporter.GetErrorString());

@@ -146,3 +146,29 @@ TEST(Placement, NinetyDegreesPutsTheRodDownAndMovesAlongTheAxis) {
   EXPECT_NEAR(m.radial_max_m, compute_mesh_metrics(mesh).radial_max_m, 1e-12);
   EXPECT_TRUE(check_mesh(placed).valid_solid());
 }
+
+TEST(MeshFiles, BinaryStlFacetNormalsAreTheFaceNormals) {
+  // CAD programs and slicers trust the stored facet normal; a smoothed one misleads them.
+  const TriangleMesh mesh = build_plowshare(preset_parameters("variant1"));
+  const fs::path file = scratch("normals.stl");
+  write_mesh(mesh, file);
+  std::ifstream in(file, std::ios::binary);
+  char header[80];
+  in.read(header, 80);
+  std::uint32_t count = 0;
+  in.read(reinterpret_cast<char*>(&count), 4);
+  ASSERT_EQ(count, mesh.triangles.size());
+  std::size_t checked = 0;
+  for (std::uint32_t f = 0; f < count; ++f) {
+    float v[12];
+    std::uint16_t attribute = 0;
+    in.read(reinterpret_cast<char*>(v), sizeof v);
+    in.read(reinterpret_cast<char*>(&attribute), 2);
+    const Vec3 a{v[3], v[4], v[5]}, b{v[6], v[7], v[8]}, c{v[9], v[10], v[11]};
+    const Vec3 n = cross(b - a, c - a);
+    if (norm(n) < 1e-8) continue;  // slivers: float32 corners cannot define a normal
+    EXPECT_GT(dot(normalized(n), Vec3{v[0], v[1], v[2]}), 0.999) << "facet " << f;
+    ++checked;
+  }
+  EXPECT_GT(checked, count * 9 / 10);
+}
