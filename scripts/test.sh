@@ -4,6 +4,8 @@
 # contains "Slow" are left to the Release run). PLOWSHARE_SKIP_SANITIZERS=1 skips the second part.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ccache hits across checkouts in different folders (CI clones main elsewhere).
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 jobs="${JOBS:-$(nproc)}"
 
 bash scripts/build.sh
