@@ -6,6 +6,7 @@
 #include <random>
 
 #include "dem/MeshContactFilter.h"
+#include "dem/MeshWall.h"
 #include "dem/TriangleGrid.h"
 #include "dem/TriangleMeshTopology.h"
 #include "dem/TrianglePoint.h"
@@ -167,4 +168,28 @@ TEST(MeshContactFilter, ConvexCornerOfABoxGivesOneVertexContact) {
   const auto edge = contacts(box, topo, grid, {0.5, 1.04, 1.04}, 0.1);
   ASSERT_EQ(edge.size(), 1u);
   EXPECT_TRUE(is_edge(edge[0].feature));
+}
+
+TEST(MeshWall, ValidatesAndFindsTheContactsOfASphere) {
+  MeshWallSettings s;
+  s.name = "plate";
+  const Mesh m = plane(0.1, 10);
+  s.vertices_m = m.v;
+  s.triangles = m.t;
+  auto g = MeshWallGeometry::create(s, 0.004);
+  ASSERT_TRUE(g) << g.error();
+  std::array<MeshContactCandidate, 16> out;
+  std::vector<std::uint32_t> scratch;
+  EXPECT_EQ(g->sphere_contacts({0.05, 0.05, 0.001}, 0.002, out, scratch), 1u);
+  EXPECT_NEAR(out[0].distance_m, 0.001, 1e-15);
+  EXPECT_EQ(g->sphere_contacts({0.05, 0.05, 0.003}, 0.002, out, scratch), 0u);
+  MeshWallSettings bad = s;
+  bad.triangles.push_back({0, 1, 99999});
+  EXPECT_NE(bad.validate()->find("refers to vertex 99999"), std::string::npos);
+  bad = s;
+  bad.triangles.push_back({0, 0, 1});
+  EXPECT_NE(bad.validate()->find("zero area"), std::string::npos);
+  bad = s;
+  bad.face_patch = {0};
+  EXPECT_TRUE(bad.validate().has_value());
 }

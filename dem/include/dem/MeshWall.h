@@ -1,0 +1,59 @@
+#pragma once
+// A wall made of a triangle mesh (the plain arrays geometry/ produces, passed on by design/),
+// with its patch labels, its material and an optional prescribed rotation. MeshWallGeometry is
+// the set-up-time part the contact loop needs: the broad-phase grid and the topology for the
+// one-contact rule, both in the mesh's rest frame.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/MeshContactFilter.h"
+#include "dem/Result.h"
+#include "dem/RotationProfile.h"
+#include "dem/TriangleGrid.h"
+#include "dem/TriangleMeshTopology.h"
+
+namespace plowshare::dem {
+
+struct MeshWallSettings {
+  std::string name;
+  std::vector<Vec3> vertices_m;  // rest frame (angle 0)
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint16_t> face_patch;  // optional, one per triangle
+  std::vector<std::string> patch_names;
+  unsigned material = 0;
+  std::optional<RotationProfile> rotation;
+  Vec3 torque_reference_m;  // torque about this point (the rotation origin when rotating)
+
+  // Indices in range, finite coordinates, no zero-area triangle, labels consistent.
+  ErrorText validate() const;
+};
+
+class MeshWallGeometry {
+ public:
+  // cell_size_m: broad-phase cell, about the largest particle diameter.
+  static Result<MeshWallGeometry> create(const MeshWallSettings& settings, double cell_size_m);
+
+  // Contacts of a sphere whose centre is given in the mesh's rest frame: every triangle within
+  // reach, filtered to one contact per touched surface region. Writes at most out.size()
+  // contacts and returns how many the sphere has (more than out.size() means some were lost,
+  // which the caller reports). `scratch` is reused between calls.
+  std::size_t sphere_contacts(const Vec3& centre_rest, double radius_m,
+                              std::span<MeshContactCandidate> out,
+                              std::vector<std::uint32_t>& scratch) const;
+
+  std::size_t triangle_count() const { return triangles_.size(); }
+  const Vec3& vertex(std::uint32_t v) const { return vertices_[v]; }
+  const std::array<std::uint32_t, 3>& triangle(std::uint32_t t) const { return triangles_[t]; }
+
+ private:
+  std::vector<Vec3> vertices_;
+  std::vector<std::array<std::uint32_t, 3>> triangles_;
+  TriangleGrid grid_;
+  TriangleMeshTopology topology_;
+};
+
+}  // namespace plowshare::dem
