@@ -84,10 +84,14 @@ SlabSpec BladeLayout::blade_slab() const {
     const double s = p_.lobe_axial_spread_m;
     const double reach = lobe_dir * p_.lobe_reach_m;
     const Vec3 lobe_back{0.0, setback_offset(p_.blade_thickness_m, tan_lobe_, lobe_slope_h), 0.0};
+    const double lobe_u_stretch = std::sqrt(1.0 + tan_lobe_ * tan_lobe_);
+    const double lobe_v_stretch = std::sqrt(1.0 + lobe_slope_h * lobe_slope_h);
     for (double side : {-1.0, 1.0}) {
       SlabPatch lobe;
       lobe.front_label = side < 0 ? "lobe_left" : "lobe_right";
       lobe.back_offset = lobe_back;
+      lobe.u_stretch = lobe_u_stretch;
+      lobe.v_stretch = lobe_v_stretch;
       lobe.outline = {{side * wing_end_a(h0), h0},
                       {side * (wing_end_a(h0) + s), h0 + reach},
                       {side * (wing_end_a(h1) + s), h1 + reach},
@@ -99,6 +103,8 @@ SlabSpec BladeLayout::blade_slab() const {
     SlabPatch wing;
     wing.front_label = side < 0 ? "left_face" : "right_face";
     wing.back_offset = wing_back;
+    wing.u_stretch = std::sqrt(1.0 + tan_sweep_ * tan_sweep_);
+    wing.v_stretch = std::sqrt(1.0 + tan_tilt_ * tan_tilt_);
     wing.outline = {{side * half_nose_, 0.0}};
     for (double h : wing_end_heights) {
       const Point2 q{side * wing_end_a(h), h};
@@ -111,6 +117,7 @@ SlabSpec BladeLayout::blade_slab() const {
     SlabPatch nose;
     nose.front_label = "nose";
     nose.back_offset = {0.0, setback_offset(p_.blade_thickness_m, 0.0, tan_tilt_), 0.0};
+    nose.v_stretch = std::sqrt(1.0 + tan_tilt_ * tan_tilt_);
     nose.outline = {{-half_nose_, 0.0}, {half_nose_, 0.0}, {half_nose_, H}, {-half_nose_, H}};
     spec.patches.push_back(nose);
   }
@@ -118,6 +125,8 @@ SlabSpec BladeLayout::blade_slab() const {
     SlabPatch rear;
     rear.front_label = "rear_surface";
     rear.back_offset = wing_back;
+    rear.u_stretch = std::sqrt(1.0 + tan_sweep_ * tan_sweep_);
+    rear.v_stretch = std::sqrt(1.0 + tan_tilt_ * tan_tilt_);
     const double w = p_.rear_width_ratio * aH;
     const double top = H + p_.rear_extension_m;
     rear.outline = {{-w, H}, {w, H}, {w, top}, {-w, top}};

@@ -42,13 +42,15 @@ double distance_to_segment(const Point2& p, const Point2& a, const Point2& b) {
   return std::hypot(p.u - (a.u + t * du), p.v - (a.v + t * dv));
 }
 
-// Splits segment a-b into pieces no longer than h. The points are computed from the
-// lexicographically smaller end, so two patches sharing an edge get bit-identical points.
-std::vector<Point2> split_segment(Point2 a, Point2 b, double h) {
+// Splits segment a-b into pieces no longer than h on the front surface. The points are
+// computed from the lexicographically smaller end, so two patches sharing an edge get
+// bit-identical points (the front surface is continuous across it, so its length agrees).
+std::vector<Point2> split_segment(Point2 a, Point2 b, double h, const SlabSpec& spec,
+                                  std::size_t patch) {
   const bool swapped = std::tie(b.u, b.v) < std::tie(a.u, a.v);
   if (swapped) std::swap(a, b);
-  const double len = std::hypot(b.u - a.u, b.v - a.v);
-  const int pieces = std::max(1, static_cast<int>(std::ceil(len / h - 1e-9)));
+  const double len = norm(spec.front(b.u, b.v, patch) - spec.front(a.u, a.v, patch));
+  const int pieces = std::max(1, static_cast<int>(std::ceil(len / h - 1e-6)));
   std::vector<Point2> pts;
   for (int i = 0; i <= pieces; ++i) {
     const double t = static_cast<double>(i) / pieces;
@@ -66,6 +68,7 @@ TriangleMesh build_developed_slab(const SlabSpec& spec) {
   // of every border. Refinement with rounded midpoints turns borders into zigzags with flat
   // faces along them; with exact midpoints it is far too slow.
   const double h = spec.max_edge_m;
+  const double clearance = 0.45 * h;
   Cdt cdt;
   std::vector<std::pair<Point2, Point2>> borders;
   // Split points of different borders can land 1e-18 m apart (0.01 and 0.010000000000000002);
@@ -79,19 +82,14 @@ TriangleMesh build_developed_slab(const SlabSpec& spec) {
     placed.push_back(q);
     return q;
   };
-  double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
-  for (const auto& patch : spec.patches) {
-    const auto& o = patch.outline;
+  for (std::size_t pi = 0; pi < spec.patches.size(); ++pi) {
+    const auto& o = spec.patches[pi].outline;
     for (std::size_t i = 0; i < o.size(); ++i) {
       const auto& a = o[i];
       const auto& b = o[(i + 1) % o.size()];
-      u_min = std::min(u_min, a.u);
-      u_max = std::max(u_max, a.u);
-      v_min = std::min(v_min, a.v);
-      v_max = std::max(v_max, a.v);
       if (a.u == b.u && a.v == b.v) continue;
       borders.emplace_back(a, b);
-      auto pts = split_segment(a, b, h);
+      auto pts = split_segment(a, b, h, spec, pi);
       for (auto& q : pts) q = snapped(q);
       for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
         cdt.insert_constraint(Kernel::Point_2(pts[k].u, pts[k].v),
@@ -99,24 +97,35 @@ TriangleMesh build_developed_slab(const SlabSpec& spec) {
       }
     }
   }
-  // The lattice is offset by an odd fraction so that its points do not line up with borders
-  // or with other parts' planes at round numbers.
-  const double dv = h * std::sqrt(3.0) / 2.0;
-  const double clearance = 0.45 * h;
-  for (int row = 0; v_min + (row + 0.3137) * dv < v_max; ++row) {
-    const double v = v_min + (row + 0.3137) * dv;
-    const double shift = (row % 2 ? 0.5 : 0.0) + 0.2718;
-    for (int col = 0; u_min + (col + shift) * h < u_max; ++col) {
-      const Point2 p{u_min + (col + shift) * h, v};
-      if (classify(spec, p.u, p.v) < 0) continue;
-      bool clear = true;
-      for (const auto& [a, b] : borders) {
-        if (distance_to_segment(p, a, b) < clearance) {
-          clear = false;
-          break;
+  // One hexagonal lattice per patch, finer where the surface is steep, offset by odd fractions
+  // so that its points do not line up with borders or other parts' planes at round numbers,
+  // and kept clear of every border in the patch's own stretched metric.
+  for (std::size_t pi = 0; pi < spec.patches.size(); ++pi) {
+    const SlabPatch& patch = spec.patches[pi];
+    const double du = h / patch.u_stretch, dv = h * std::sqrt(3.0) / 2.0 / patch.v_stretch;
+    double lo_u = 1e300, hi_u = -1e300, lo_v = 1e300, hi_v = -1e300;
+    for (const auto& q : patch.outline) {
+      lo_u = std::min(lo_u, q.u);
+      hi_u = std::max(hi_u, q.u);
+      lo_v = std::min(lo_v, q.v);
+      hi_v = std::max(hi_v, q.v);
+    }
+    auto stretched = [&](const Point2& q) { return Point2{q.u * patch.u_stretch, q.v * patch.v_stretch}; };
+    for (int row = 0; lo_v + (row + 0.3137) * dv < hi_v; ++row) {
+      const double v = lo_v + (row + 0.3137) * dv;
+      const double shift = (row % 2 ? 0.5 : 0.0) + 0.2718;
+      for (int col = 0; lo_u + (col + shift) * du < hi_u; ++col) {
+        const Point2 p{lo_u + (col + shift) * du, v};
+        if (classify(spec, p.u, p.v) != static_cast<int>(pi)) continue;
+        bool clear = true;
+        for (const auto& [a, b] : borders) {
+          if (distance_to_segment(stretched(p), stretched(a), stretched(b)) < clearance) {
+            clear = false;
+            break;
+          }
         }
+        if (clear) cdt.insert(Kernel::Point_2(p.u, p.v));
       }
-      if (clear) cdt.insert(Kernel::Point_2(p.u, p.v));
     }
   }
 
@@ -208,15 +217,55 @@ TriangleMesh build_developed_slab(const SlabSpec& spec) {
   }
   if (faces.empty()) throw GeometryError("slab outline encloses no area");
 
+  // Thickness blends from a thick patch into its neighbours at one metre of offset per metre
+  // of distance instead of jumping within one ring of triangles: a jump of centimetres (a
+  // steep lobe next to a wing) makes back faces whose chords cut through the side walls once
+  // the slab is bent onto the drum. The blend is a fillet on the back; fronts are unchanged.
+  for (std::uint32_t i = 0; i < handles.size(); ++i) {
+    const Point2 q{handles[i]->point().x(), handles[i]->point().y()};
+    for (const auto& patch : spec.patches) {
+      const double t = norm(patch.back_offset);
+      if (t <= vertex_offset_norm[i]) continue;
+      double d = inside(patch.outline, q.u, q.v) ? 0.0 : 1e300;
+      for (std::size_t k = 0; k < patch.outline.size() && d > 0.0; ++k) {
+        d = std::min(d, distance_to_segment(q, patch.outline[k], patch.outline[(k + 1) % patch.outline.size()]));
+      }
+      const double blended = t - d;
+      if (blended > vertex_offset_norm[i]) {
+        vertex_offset[i] = patch.back_offset * (blended / t);
+        vertex_offset_norm[i] = blended;
+      }
+    }
+  }
+
   TriangleMesh mesh;
   const auto n = static_cast<std::uint32_t>(handles.size());
   mesh.vertices.resize(2 * n);
+  std::vector<Vec3> developed_front(n);
+  double thickest = 0.0;
   for (std::uint32_t i = 0; i < n; ++i) {
     const auto& pt = handles[i]->point();
-    const Vec3 front = spec.front(pt.x(), pt.y(), vertex_patch[i]);
-    mesh.vertices[i] = spec.to_world(front);
-    mesh.vertices[n + i] = spec.to_world(front + vertex_offset[i]);
+    developed_front[i] = spec.front(pt.x(), pt.y(), vertex_patch[i]);
+    mesh.vertices[i] = spec.to_world(developed_front[i]);
+    mesh.vertices[n + i] = spec.to_world(developed_front[i] + vertex_offset[i]);
+    thickest = std::max(thickest, vertex_offset_norm[i]);
   }
+  // Side walls of thick (steep) patches are split into layers no longer than a cell, so that
+  // their chords follow the curved map as closely as the faces do.
+  const int layers = std::max(1, static_cast<int>(std::ceil(thickest / h - 1e-9)));
+  std::map<std::uint32_t, std::vector<std::uint32_t>> wall_column;  // border vertex -> layers
+  auto column = [&](std::uint32_t v) -> const std::vector<std::uint32_t>& {
+    auto [it, added] = wall_column.try_emplace(v);
+    if (added) {
+      it->second.push_back(v);
+      for (int k = 1; k < layers; ++k) {
+        it->second.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+        mesh.vertices.push_back(spec.to_world(developed_front[v] + vertex_offset[v] * (double(k) / layers)));
+      }
+      it->second.push_back(v + n);
+    }
+    return it->second;
+  };
   const auto back = mesh.patch_index(spec.back_label);
   const auto edge = mesh.patch_index(spec.edge_label);
   std::vector<std::uint16_t> front_ids;
@@ -237,10 +286,14 @@ TriangleMesh build_developed_slab(const SlabSpec& spec) {
     if (directed.count({b, a})) continue;
     ++border_degree[a];
     ++border_degree[b];
-    mesh.triangles.push_back({b, a, a + n});
-    mesh.face_patch.push_back(edge);
-    mesh.triangles.push_back({b, a + n, b + n});
-    mesh.face_patch.push_back(edge);
+    const auto ca = column(a);
+    const auto cb = column(b);
+    for (int k = 0; k < layers; ++k) {
+      mesh.triangles.push_back({cb[k], ca[k], ca[k + 1]});
+      mesh.face_patch.push_back(edge);
+      mesh.triangles.push_back({cb[k], ca[k + 1], cb[k + 1]});
+      mesh.face_patch.push_back(edge);
+    }
   }
   for (const auto& [v, degree] : border_degree) {
     if (degree != 2) {

@@ -20,6 +20,11 @@ struct SlabPatch {
   std::vector<Point2> outline;  // simple polygon, either orientation
   std::string front_label;
   Vec3 back_offset;  // developed offset from front to back for this patch's faces
+  // How much longer the front surface is than the (u, v) plane along u and v (1 / cos of its
+  // slope): the lattice is that much finer there, so that cells are about max_edge_m long on
+  // the surface itself, not only in the plane. Steeply swept lobes need it.
+  double u_stretch = 1.0;
+  double v_stretch = 1.0;
 };
 
 struct SlabSpec {

@@ -250,6 +250,34 @@ void validate_plowshare_parameters(const PlowshareParameters& p) {
                  format_number(p.clearance_m) + " m it must be at most " +
                  format_number(p.clearance_m - 0.001) + " m (1 mm gap kept)");
     }
+    // A tapered wing's trailing edge leans inwards; an outward lobe is pushed out along
+    // (spread, -reach) and must leave that edge outwards, or it folds back over the wing.
+    const double taper = wing_length * (1.0 - p.top_width_ratio) *
+                         std::cos(p.sweep_angle_deg * deg) / p.blade_height_m;
+    if (p.lobe_direction == LobeDirection::outward &&
+        p.lobe_axial_spread_m <= p.lobe_reach_m * taper + 0.25 * p.mesh_size_m) {
+      refuse("lobe_axial_spread_m", p.lobe_axial_spread_m,
+             "an outward lobe this narrow folds back over the tapered wing; with lobe_reach_m = " +
+                 format_number(p.lobe_reach_m) + " m it must exceed " +
+                 format_number(p.lobe_reach_m * taper + 0.25 * p.mesh_size_m) +
+                 " m (or reduce lobe_reach_m, or raise top_width_ratio)");
+    }
+    // The lobe plane's steepness against the developed plane (its setback per metre across
+    // and up): near 90 deg the lobe lies almost along the motion, a fin that the slab cannot
+    // be thickened around without its faces crossing.
+    const double tan_lobe = std::tan(p.lobe_sweep_deg * deg);
+    const double dA_dh = -taper;
+    const double dF_dh = -wing_length * (1.0 - p.top_width_ratio) / p.blade_height_m *
+                             std::sin(p.sweep_angle_deg * deg) +
+                         std::tan(p.tilt_deg * deg);
+    const double lobe_steepness = std::hypot(tan_lobe, dF_dh - dA_dh * tan_lobe);
+    if (lobe_steepness > 9.0) {
+      refuse("lobe_sweep_deg", p.lobe_sweep_deg,
+             "the lobe surface would lie within " +
+                 format_number(std::atan(1.0 / lobe_steepness) / deg) +
+                 " deg of the direction of motion (steepness " + format_number(lobe_steepness) +
+                 ", at most 9): reduce lobe_sweep_deg or raise top_width_ratio");
+    }
   }
   const double top_axial_width =
       p.nose_width_m + 2.0 * wing_length * p.top_width_ratio * std::cos(p.sweep_angle_deg * deg);

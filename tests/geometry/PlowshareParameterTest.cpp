@@ -62,6 +62,14 @@ TEST(PlowshareParameters, OtherImpossibleCombinations) {
   EXPECT_NE(refusal(preset_parameters("variant1"), {"lobe_sweep_deg=20"})
                 .find("at least as much as the wing"),
             std::string::npos);
+  // An outward lobe on a strongly tapered wing must reach out further than it drops.
+  EXPECT_NE(refusal(preset_parameters("variant1"), {"top_width_ratio=0.2", "lobe_axial_spread_m=0.005",
+                                                    "lobe_reach_m=0.008", "lobe_sweep_deg=60"})
+                .find("folds back over the tapered wing"),
+            std::string::npos);
+  // A lobe lying almost along the motion cannot be thickened into a valid solid.
+  EXPECT_NE(refusal(preset_parameters("variant2"), {"top_width_ratio=0.2"}).find("direction of motion"),
+            std::string::npos);
   EXPECT_NE(refusal(preset_parameters("original"), {"rear_width_ratio=0.06", "mesh_size_m=0.01"})
                 .find("narrower than one mesh cell"),
             std::string::npos);

@@ -136,3 +136,31 @@ TEST(PlowshareFamily, RandomDesignsAreEitherRefusedOrValidSolids) {
   }
   EXPECT_GT(built, 30);  // most random designs are buildable
 }
+
+TEST(PlowshareFamilySlow, WidelyPerturbedDesignsAreNeverHandedOutBroken) {
+  // Every numeric parameter at 0.3 to 1.7 times a preset's value at once: most such designs
+  // are impossible and refused; none that is built may be broken. (10 000 such designs were
+  // checked while developing; this keeps 300 of them.)
+  std::mt19937 rng(424242);
+  int built = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    PlowshareParameters p = preset_parameters(trial % 3 == 0 ? "original" : trial % 3 == 1 ? "variant1" : "variant2");
+    for (const auto& s : plowshare_parameter_specs()) {
+      if (s.kind != ParameterKind::number || s.name == "drum_radius_m" || s.name == "mesh_size_m") continue;
+      std::uniform_real_distribution<double> factor(0.3, 1.7);
+      const double base = plowshare_parameter_number(p, s.name);
+      const double v = std::clamp(base == 0.0 ? 0.01 * factor(rng) : base * factor(rng), s.min_value, s.max_value);
+      set_plowshare_parameter(p, s.name, std::to_string(v));
+    }
+    p.lobe_direction = rng() % 2 ? LobeDirection::inward : LobeDirection::outward;
+    p.rod_profile = rng() % 2 ? RodProfile::naca : RodProfile::rectangular;
+    p.bottom_surface = rng() % 2;
+    try {
+      const MeshCheckReport check = check_mesh(build_plowshare(p));
+      EXPECT_TRUE(check.valid_solid()) << trial << ": " << (check.problems.empty() ? "" : check.problems.front());
+      ++built;
+    } catch (const GeometryError&) {
+    }
+  }
+  EXPECT_GT(built, 15);
+}
