@@ -27,7 +27,10 @@ int main(int argc, char** argv) {
   geo->add_flag("--ascii", geometry.ascii, "write ASCII STL / PLY instead of binary");
   geo->add_flag("--all-presets", geometry.all_presets,
                 "write every preset as <name>.stl and <name>.ply into --out-dir");
-  geo->add_option("--out-dir", geometry.out_dir, "folder for --all-presets");
+  geo->add_flag("--mixer", geometry.mixer,
+                "write every part of the full mixer (drum, shaft, plowshares of --preset, "
+                "scrapers, chopper, hopper) into --out-dir");
+  geo->add_option("--out-dir", geometry.out_dir, "folder for --all-presets and --mixer");
   geo->add_flag("--json", geometry.json, "print the metrics and checks as JSON");
   geo->add_flag("--list-parameters", list_parameters,
                 "print every parameter with its unit, range and the preset's value");

@@ -5,6 +5,7 @@
 #include "design/MeshReport.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
+#include "geometry/MixerParts.h"
 #include "geometry/PlowshareBuilder.h"
 #include "geometry/PlowshareParameterTable.h"
 
@@ -41,6 +42,31 @@ int build_and_write(const std::string& name, const geometry::PlowshareParameters
 
 int run_geometry_command(const GeometryRequest& request, std::ostream& out, std::ostream& err) {
   try {
+    if (request.mixer) {
+      if (request.out_dir.empty()) {
+        err << "design-study geometry: --mixer needs --out-dir DIR\n";
+        return 2;
+      }
+      geometry::MixerLayout layout;
+      layout.plowshare = geometry::preset_parameters(request.preset);
+      for (const auto& a : request.assignments) geometry::apply_plowshare_assignment(layout.plowshare, a);
+      for (const auto& part : geometry::build_mixer(layout)) {
+        const MeshReport report = make_mesh_report(part.name, part.mesh);
+        if (!report.checks.valid_solid()) {
+          err << "design-study geometry: mixer part " << part.name << " is not a valid solid: "
+              << report.checks.problems.front() << '\n';
+          return 3;
+        }
+        for (const char* ext : {".stl", ".ply"}) {
+          geometry::write_mesh(part.mesh, request.out_dir / (part.name + ext));
+        }
+        out << "  " << part.name << (part.rotates_with_shaft ? " (turns with the shaft)" : "")
+            << ": " << report.metrics.face_count << " faces, volume " << report.metrics.volume_m3
+            << " m3\n";
+      }
+      out << "wrote the mixer's parts to " << request.out_dir.string() << '\n';
+      return 0;
+    }
     if (request.all_presets) {
       if (request.out_dir.empty()) {
         err << "design-study geometry: --all-presets needs --out-dir DIR\n";

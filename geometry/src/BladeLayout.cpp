@@ -4,6 +4,8 @@
 #include <numbers>
 #include <vector>
 
+#include "DrumWallMap.h"
+
 namespace plowshare::geometry::detail {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -54,13 +56,8 @@ double BladeLayout::lobe_surface_b(double a, double h) const {
 }
 
 Vec3 BladeLayout::to_world(const Vec3& d) const {
-  const double a = d.x;
-  const double b = d.y;
-  const double h = d.z;
-  const double rho = r_out_ - h;
-  const double phi = (rod_setback_ - b) / r_out_;  // angle ahead of the rod, towards motion
-  // Motion is -z at angle 0 (positive rotation about +y).
-  return {rho * std::cos(phi), a, -rho * std::sin(phi)};
+  // The tip leads the rod (on +x) by the rod's setback.
+  return DrumWallMap{r_out_, rod_setback_ / r_out_}.to_world(d);
 }
 
 SlabSpec BladeLayout::blade_slab() const {

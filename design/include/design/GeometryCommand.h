@@ -14,6 +14,7 @@ struct GeometryRequest {
   std::filesystem::path out;             // format from the extension
   bool ascii = false;                    // ASCII STL / PLY instead of binary
   bool all_presets = false;              // every preset into out_dir as STL and labelled PLY
+  bool mixer = false;                    // every part of the full mixer into out_dir
   std::filesystem::path out_dir;
   bool json = false;
 };
