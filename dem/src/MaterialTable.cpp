@@ -33,7 +33,8 @@ PairCoefficients make_pair(const Material& a, const Material& b, double e, doubl
     case DampingModel::restitution_paper: c.damping_factor = paper_damping_factor(e); break;
     case DampingModel::restitution_exact: c.damping_factor = exact_damping_factor(e); break;
   }
-  // DEM-Engine's estimate, as read from its FullHertzian model: k = 4/3 E* sqrt(R*),
+  // DEM-Engine's estimate, as its force kernel (ForceCalcStrategy.cu) computes it: it takes
+  // R_eff = sqrt(R*) and then k = 4/3 E* sqrt(R_eff) = 4/3 E* R*^{1/4} (not a stiffness in N/m),
   // d = gamma / (2 sqrt(k m*)) = sqrt(5/4) |beta|, t = pi sqrt(m* / (k (1 - d^2))). It uses the
   // paper-mode beta regardless of the damping mode, as that engine knows only that mode.
   const double ln_e = std::log(e);

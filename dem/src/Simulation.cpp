@@ -141,7 +141,12 @@ void Simulation::rebuild() {
   } else {
     keyed = history_.export_keyed(neighbors_, particles_);
   }
-  neighbors_.rebuild(particles_, skin_m_, threads_, order_);
+  // Small systems run on fewer threads: a fork and a barrier cost more than they save there.
+  // The choice depends only on the particle count, so runs stay reproducible.
+  const std::size_t per_thread = std::max<std::size_t>(1, settings_.min_particles_per_thread);
+  active_threads_ = int(std::clamp<std::size_t>(particles_.size() / per_thread, 1,
+                                                std::size_t(threads_)));
+  neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
   history_.import_keyed(keyed, neighbors_, particles_, next_id_);
   reference_position_ = particles_.position;
   find_face_candidates();
@@ -150,7 +155,7 @@ void Simulation::rebuild() {
   const std::size_t n = particles_.size();
   const auto& rows = neighbors_.row_start();
   const auto& partner = neighbors_.partner();
-  const int t_count = threads_;
+  const int t_count = active_threads_;
   range_begin_.assign(std::size_t(t_count) + 1, std::uint32_t(n));
   range_begin_[0] = 0;
   const double total = double(neighbors_.pair_count()) + 4.0 * double(n);
@@ -185,7 +190,7 @@ void Simulation::find_face_candidates() {
   for (std::size_t f = 0; f < faces_.size(); ++f)
     if (settings_.walls[faces_[f].wall].rotation) moving_face_bits_ |= 1u << f;
   const long long nn = (long long)n;
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(active_threads_)
   for (long long i = 0; i < nn; ++i) {
     // A particle moves less than skin/2 before the next rebuild.
     const double reach = particles_.radius[i] + skin_m_;
@@ -211,7 +216,7 @@ void Simulation::step() {
   ParticleStore& p = particles_;
   const long long n = (long long)p.size();
   double max_d2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) num_threads(active_threads_) reduction(max : max_d2)
   for (long long i = 0; i < n; ++i) {
     p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
     p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
@@ -221,7 +226,7 @@ void Simulation::step() {
   ++step_count_;
   if (rebuild_requested_ || 4.0 * max_d2 > skin_m_ * skin_m_) rebuild();
   compute_forces(dt);
-#pragma omp parallel for schedule(static) num_threads(threads_)
+#pragma omp parallel for schedule(static) num_threads(active_threads_)
   for (long long i = 0; i < n; ++i) {
     p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
     p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];

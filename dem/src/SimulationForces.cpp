@@ -113,7 +113,7 @@ void Simulation::compute_forces(double history_dt_s) {
     else
       face_mode_[fi] = kFaceStatic;
   }
-  const int t_count = threads_;
+  const int t_count = active_threads_;
   thread_wall_force_.assign(std::size_t(t_count) * n_walls, {});
   thread_wall_torque_.assign(std::size_t(t_count) * n_walls, {});
   thread_wall_count_.assign(std::size_t(t_count) * n_walls, 0);

@@ -81,7 +81,7 @@ int run_dem_scenario_file(const std::string& scenario_path, const std::string& o
   run.value().add_observer(output.value().get());
   log << "dem: " << sim.particles().size() << " particles, dt " << sim.time_step_s()
       << " s, until t = " << scenario.schedule.end_time_s << " s, " << sim.threads()
-      << " threads -> " << scenario.output_path << "\n";
+      << " threads at most -> " << scenario.output_path << "\n";
   const auto t0 = std::chrono::steady_clock::now();
   if (auto e = run.value().run(sim)) {
     log << scenario_path << ": " << *e << "\n";

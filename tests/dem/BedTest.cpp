@@ -37,6 +37,7 @@ SimulationSettings shaken_box(int threads) {
   s.particles = fill_box({0, 0, 0}, {0.012, 0.012, 0.03}, r, 300, 11, 0.5);
   s.time_step_s = 5e-6;
   s.threads = threads;
+  s.min_particles_per_thread = 1;  // really split 300 particles over the threads
   return s;
 }
 

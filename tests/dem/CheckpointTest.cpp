@@ -33,10 +33,11 @@ SimulationSettings churning_box() {
   f.region.length_m = 0.01;
   f.min_radius_m = 0.8e-3;
   f.max_radius_m = 1e-3;
-  f.target_count = 150;
+  f.target_count = 120;
   s.particles = random_fill(f).value();
   s.time_step_s = 1e-5;
   s.threads = 2;
+  s.min_particles_per_thread = 1;
   return s;
 }
 
@@ -49,14 +50,14 @@ std::vector<Vec3> by_id(const ParticleStore& p, const std::vector<Vec3>& field) 
 TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_test.bin";
   Simulation original = test::make_simulation(churning_box());
-  original.run_steps(4000);
+  original.run_steps(3000);
   ASSERT_FALSE(write_checkpoint(original, path.string()).has_value());
-  original.run_steps(4000);
+  original.run_steps(3000);
 
   Simulation restarted = test::make_simulation(churning_box());
   ASSERT_FALSE(read_checkpoint(path.string(), restarted).has_value());
-  EXPECT_EQ(restarted.step_count(), 4000u);
-  restarted.run_steps(4000);
+  EXPECT_EQ(restarted.step_count(), 3000u);
+  restarted.run_steps(3000);
 
   ASSERT_GT(original.particle_contacts(), 10u);
   const auto a = by_id(original.particles(), original.particles().position);

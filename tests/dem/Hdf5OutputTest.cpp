@@ -107,3 +107,50 @@ TEST(TimeSeriesRecorder, FloorCarriesTheWeightOfASettledPair) {
 
 }  // namespace
 }  // namespace plowshare::dem
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace plowshare::dem {
+namespace {
+
+// A run that dies without closing its file (as under kill -9) leaves everything up to the
+// last flush readable.
+TEST(Hdf5Output, InterruptedRunLeavesAReadableFile) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_interrupted";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "cut.h5").string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    SimulationSettings s;
+    s.materials = {test::test_material()};
+    s.walls = {test::floor_plane()};
+    s.particles = {test::sphere({0, 0, 0.002}, 1e-3)};
+    s.time_step_s = 1e-5;
+    s.threads = 1;
+    auto sim = Simulation::create(s);
+    auto out = Hdf5Output::create({path, 5});
+    if (!sim || !out) _exit(3);
+    out.value()->on_start(sim.value());
+    for (int k = 1; k <= 11; ++k) {  // flushed after sample 5 and at the snapshot (7)
+      sim.value().step();
+      out.value()->on_sample(sim.value());
+      if (k == 7) out.value()->on_snapshot(sim.value());  // flushes too
+    }
+    _exit(0);  // no destructors, no close
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_doubles(f, "/timeseries/time").size(), 7u);  // 8 to 11 were buffered
+  EXPECT_EQ(read_doubles(f, "/snapshots/000000/position").size(), 3u);
+  H5Fclose(f);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

@@ -10,7 +10,7 @@ struct PairCoefficients {
   double friction = 0.0;
   double rolling_resistance = 0.0;
   // The paper's engine gates rolling resistance by an estimated collision time
-  // t = gate_factor * sqrt(m*) / R*^{1/4}; zero means never gated.
+  // t = gate_factor * sqrt(m*) / R*^{1/8} (DEM-Engine's form); zero means never gated.
   double rolling_gate_factor = 0.0;
   double restitution = 1.0;
   // Hot-loop shortcuts: sqrt(S_n m*) = sqrt(2 E*) sqrt(sqrt(R* delta) m*), likewise for k_t.

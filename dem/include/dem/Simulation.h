@@ -43,6 +43,7 @@ class Simulation {
   std::uint64_t step_count() const { return step_count_; }
   double time_step_s() const { return dt_s_; }
   int threads() const { return threads_; }
+  int active_threads() const { return active_threads_; }
   // Changes the thread count (and so the summation partition) from the next step on.
   void set_threads(int threads);
   const TimeStepAdvice& time_step_advice() const { return advice_; }
@@ -129,6 +130,7 @@ class Simulation {
   std::uint64_t step_count_ = 0;
   std::uint32_t next_id_ = 0;
   int threads_ = 1;
+  int active_threads_ = 1;  // threads used since the last rebuild
   bool rebuild_requested_ = true;
   bool forces_valid_ = false;
   std::size_t particle_contacts_ = 0;

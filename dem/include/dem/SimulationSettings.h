@@ -26,6 +26,8 @@ struct SimulationSettings {
   double expected_min_radius_m = 0.0;
   double expected_max_radius_m = 0.0;
   int threads = 0;                      // 0: OpenMP default
+  // Fewer threads are used while there are fewer particles than this per thread.
+  std::size_t min_particles_per_thread = 2000;
   double start_time_s = 0.0;
 };
 

@@ -1,0 +1,208 @@
+#include "DemScenarioSections.h"
+
+#include <cmath>
+
+#include "dem/ContactModelRegistry.h"
+
+namespace plowshare::design::scenario {
+
+using dem::Vec3;
+
+unsigned material_ref(const Context& c, const DemScenarioTable& t, std::string_view key) {
+  const std::string name = t.string(key);
+  auto it = c.materials.find(name);
+  if (it == c.materials.end()) t.fail(key, "unknown material '" + name + "'");
+  return it->second;
+}
+
+void coefficients(const DemScenarioTable& t, double& e, double& mu, double& crr) {
+  e = t.number_or("restitution", e);
+  if (!(e > 0.0 && e <= 1.0)) t.fail("restitution", "must be in (0, 1]");
+  mu = t.non_negative_or("friction", mu);
+  crr = t.non_negative_or("rolling_resistance", crr);
+}
+
+dem::Region parse_region(const DemScenarioTable& parent, std::string_view key) {
+  auto t = parent.table(key);
+  if (!t) parent.fail(key, "missing required table");
+  dem::Region r;
+  const std::string shape = t->string("shape");
+  if (shape == "box") {
+    t->allow_only({"shape", "min_m", "max_m"});
+    r.shape = dem::Region::Shape::box;
+    r.min_m = t->vec3("min_m");
+    r.max_m = t->vec3("max_m");
+    if (!(r.max_m.x > r.min_m.x && r.max_m.y > r.min_m.y && r.max_m.z > r.min_m.z))
+      t->fail("max_m", "must exceed min_m on every axis");
+  } else if (shape == "cylinder") {
+    t->allow_only({"shape", "axis_start_m", "axis_direction", "radius_m", "length_m"});
+    r.shape = dem::Region::Shape::cylinder;
+    r.axis_start_m = t->vec3("axis_start_m");
+    r.axis_direction = t->vec3("axis_direction");
+    if (!(norm(r.axis_direction) > 0.0)) t->fail("axis_direction", "must be non-zero");
+    r.radius_m = t->positive("radius_m");
+    r.length_m = t->positive("length_m");
+  } else {
+    t->fail("shape", "must be \"box\" or \"cylinder\"");
+  }
+  return r;
+}
+
+void parse_simulation(const DemScenarioTable& t, DemScenario& s) {
+  t.allow_only({"duration_s", "time_step_s", "max_impact_speed_m_s", "gravity_m_s2", "skin_m",
+                "threads"});
+  s.schedule.end_time_s = t.positive("duration_s");
+  if (t.has("time_step_s")) s.simulation.time_step_s = t.positive("time_step_s");
+  if (t.has("max_impact_speed_m_s"))
+    s.simulation.max_impact_speed_m_s = t.positive("max_impact_speed_m_s");
+  s.simulation.gravity_m_s2 = t.vec3_or("gravity_m_s2", {0, 0, -9.81});
+  if (t.has("skin_m")) s.simulation.skin_m = t.positive("skin_m");
+  const auto threads = t.integer_or("threads", 0);
+  if (threads < 0 || threads > 1024) t.fail("threads", "must be between 0 (automatic) and 1024");
+  s.simulation.threads = int(threads);
+}
+
+void parse_models(const DemScenarioTable& t, DemScenario& s) {
+  t.allow_only({"normal", "damping", "tangential", "rolling", "cohesion",
+                "rolling_wait_collision_time", "epsd_stiffness_factor"});
+  auto& m = s.simulation.models;
+  const std::pair<const char*, dem::ContactSlot> slots[] = {
+      {"normal", dem::ContactSlot::normal},         {"damping", dem::ContactSlot::damping},
+      {"tangential", dem::ContactSlot::tangential}, {"rolling", dem::ContactSlot::rolling},
+      {"cohesion", dem::ContactSlot::cohesion}};
+  for (const auto& [key, slot] : slots)
+    if (t.has(key))
+      if (auto e = dem::select_contact_model(slot, t.string(key), m)) t.fail(key, *e);
+  m.constant_torque.wait_collision_time =
+      t.boolean_or("rolling_wait_collision_time", m.constant_torque.wait_collision_time);
+  if (t.has("epsd_stiffness_factor")) m.epsd.stiffness_factor = t.positive("epsd_stiffness_factor");
+  if (auto e = m.validate()) t.fail_here(*e);
+}
+
+void parse_wall(const Context& c, const DemScenarioTable& t, DemScenario& s) {
+  dem::WallSettings w;
+  w.name = t.string("name");
+  w.material = material_ref(c, t, "material");
+  const std::string kind = t.string("kind");
+  if (kind == "plane") {
+    t.allow_only({"name", "material", "kind", "point_m", "normal", "rotation"});
+    w.shape = dem::WallShape::plane;
+    w.point_m = t.vec3("point_m");
+    w.normal = t.vec3("normal");
+    if (!(norm(w.normal) > 0.0)) t.fail("normal", "must be non-zero");
+    w.normal = w.normal * (1.0 / norm(w.normal));
+  } else if (kind == "box") {
+    t.allow_only({"name", "material", "kind", "min_m", "max_m", "open_faces", "rotation"});
+    w.shape = dem::WallShape::box;
+    w.min_m = t.vec3("min_m");
+    w.max_m = t.vec3("max_m");
+    if (!(w.max_m.x > w.min_m.x && w.max_m.y > w.min_m.y && w.max_m.z > w.min_m.z))
+      t.fail("max_m", "must exceed min_m on every axis");
+    if (const toml::node* n = t.node("open_faces")) {
+      const toml::array* a = n->as_array();
+      if (!a) t.fail("open_faces", "must be an array of face names");
+      const char* names[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+      for (const auto& e : *a) {
+        const auto v = e.value<std::string>();
+        int k = -1;
+        for (int i = 0; i < 6; ++i)
+          if (v && *v == names[i]) k = i;
+        if (k < 0) t.fail("open_faces", "face names are x-, x+, y-, y+, z-, z+");
+        w.open_faces[k] = true;
+      }
+    }
+  } else if (kind == "cylinder") {
+    t.allow_only({"name", "material", "kind", "axis_start_m", "axis_direction", "radius_m",
+                  "length_m", "cap_start", "cap_end", "rotation"});
+    w.shape = dem::WallShape::cylinder;
+    w.axis_start_m = t.vec3("axis_start_m");
+    w.axis_direction = t.vec3("axis_direction");
+    if (!(norm(w.axis_direction) > 0.0)) t.fail("axis_direction", "must be non-zero");
+    w.radius_m = t.positive("radius_m");
+    w.length_m = t.positive("length_m");
+    w.cap_start = t.boolean_or("cap_start", true);
+    w.cap_end = t.boolean_or("cap_end", true);
+  } else {
+    t.fail("kind", "must be \"plane\", \"box\" or \"cylinder\"");
+  }
+  if (auto r = t.table("rotation")) {
+    r->allow_only({"origin_m", "axis", "omega_rad_s", "ramp_time_s", "start_time_s"});
+    dem::RotationProfile p;
+    p.origin_m = r->vec3("origin_m");
+    p.axis = r->vec3("axis");
+    if (!(norm(p.axis) > 0.0)) r->fail("axis", "must be non-zero");
+    p.final_omega_rad_s = r->number("omega_rad_s");
+    p.ramp_time_s = r->non_negative_or("ramp_time_s", 0.0);
+    p.start_time_s = r->non_negative_or("start_time_s", 0.0);
+    w.rotation = p;
+  }
+  for (const auto& other : s.simulation.walls)
+    if (other.name == w.name) t.fail("name", "duplicate wall name '" + w.name + "'");
+  s.simulation.walls.push_back(w);
+}
+
+void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index) {
+  const std::string kind = t.string("kind");
+  const std::string tname = t.string("template");
+  auto it = c.templates.find(tname);
+  if (it == c.templates.end()) t.fail("template", "unknown template '" + tname + "'");
+  const Template& tp = it->second;
+  const Vec3 velocity = t.vec3_or("velocity_m_s", {});
+  const unsigned family = unsigned(t.integer_or("family", 0));
+  if (kind == "hcp") {
+    t.allow_only({"kind", "template", "region", "spacing_m", "velocity_m_s", "family"});
+    if (tp.min_radius_m != tp.max_radius_m)
+      t.fail("template", "a lattice fill needs a template with a single radius");
+    DemLatticeFill f;
+    f.region = parse_region(t, "region");
+    f.spacing_m = t.has("spacing_m") ? t.positive("spacing_m") : 2.0 * tp.max_radius_m;
+    if (f.spacing_m < 2.0 * tp.max_radius_m) t.fail("spacing_m", "must be at least the diameter");
+    f.particle.radius_m = tp.max_radius_m;
+    f.particle.material = tp.material;
+    f.particle.velocity_m_s = velocity;
+    f.particle.family = family;
+    s.lattice_fills.push_back(f);
+  } else if (kind == "random") {
+    t.allow_only({"kind", "template", "region", "count", "mass_kg", "seed", "min_gap_m",
+                  "velocity_m_s", "family"});
+    dem::RandomFillSettings f;
+    f.region = parse_region(t, "region");
+    f.min_radius_m = tp.min_radius_m;
+    f.max_radius_m = tp.max_radius_m;
+    f.material = tp.material;
+    f.family = family;
+    f.velocity_m_s = velocity;
+    const auto count = t.integer_or("count", 0);
+    if (count < 0) t.fail("count", "must be >= 0");
+    f.target_count = std::size_t(count);
+    f.target_mass_kg = t.non_negative_or("mass_kg", 0.0);
+    if ((f.target_count > 0) == (f.target_mass_kg > 0.0))
+      t.fail_here("set exactly one of count and mass_kg");
+    f.min_gap_m = t.non_negative_or("min_gap_m", 0.0);
+    f.seed = std::uint64_t(t.integer_or("seed", std::int64_t(index) + 1));
+    f.density_kg_m3 = s.simulation.materials[tp.material].density_kg_m3;
+    s.random_fills.push_back(f);
+    s.random_fill_locations.push_back(t.location());
+  } else if (kind == "inflow") {
+    t.allow_only({"kind", "template", "region", "mass_rate_kg_s", "start_time_s", "end_time_s",
+                  "seed", "velocity_m_s", "family"});
+    dem::InflowSettings f;
+    f.region = parse_region(t, "region");
+    f.mass_rate_kg_s = t.positive("mass_rate_kg_s");
+    f.min_radius_m = tp.min_radius_m;
+    f.max_radius_m = tp.max_radius_m;
+    f.material = tp.material;
+    f.velocity_m_s = velocity;
+    // Each inflow counts its own family: default to a unique one.
+    f.family = t.has("family") ? family : unsigned(1000 + index);
+    f.start_time_s = t.non_negative_or("start_time_s", 0.0);
+    f.end_time_s = t.number_or("end_time_s", 1e300);
+    if (f.end_time_s <= f.start_time_s) t.fail("end_time_s", "must be after start_time_s");
+    f.seed = std::uint64_t(t.integer_or("seed", std::int64_t(index) + 1));
+    s.inflows.push_back(f);
+  } else {
+    t.fail("kind", "must be \"hcp\", \"random\" or \"inflow\"");
+  }
+}
+
+}  // namespace plowshare::design::scenario

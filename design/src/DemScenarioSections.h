@@ -1,0 +1,35 @@
+#pragma once
+
+// Internal to the scenario parser: the section readers shared by DemScenarioParser.cpp and
+// DemScenarioSections.cpp.
+#include <cstddef>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include "DemScenarioTable.h"
+#include "design/DemScenario.h"
+
+namespace plowshare::design::scenario {
+
+struct Template {
+  unsigned material = 0;
+  double min_radius_m = 0.0;
+  double max_radius_m = 0.0;
+};
+
+struct Context {
+  std::string file;
+  std::map<std::string, unsigned> materials;
+  std::map<std::string, Template> templates;
+};
+
+unsigned material_ref(const Context& c, const DemScenarioTable& t, std::string_view key);
+void coefficients(const DemScenarioTable& t, double& e, double& mu, double& crr);
+dem::Region parse_region(const DemScenarioTable& parent, std::string_view key);
+void parse_simulation(const DemScenarioTable& t, DemScenario& s);
+void parse_models(const DemScenarioTable& t, DemScenario& s);
+void parse_wall(const Context& c, const DemScenarioTable& t, DemScenario& s);
+void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index);
+
+}  // namespace plowshare::design::scenario
