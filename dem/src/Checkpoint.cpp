@@ -19,7 +19,9 @@ struct Fingerprint {
 };
 
 Fingerprint fingerprint(const Simulation& sim) {
-  return {sim.materials().size(), sim.settings().walls.size(), sim.time_step_s(),
+  return {sim.materials().size(),
+          sim.settings().walls.size() + (std::uint64_t(sim.settings().meshes.size()) << 32),
+          sim.time_step_s(),
           sim.settings().start_time_s, sim.threads()};
 }
 
@@ -68,6 +70,7 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
     put(out, p.id);
     put(out, p.wall_slots);
     put(out, p.wall_slot_mask);
+    put(out, p.mesh_slots);
     put(out, sim.keyed_contacts());
     out.flush();
     if (!out) return "error while writing checkpoint '" + tmp + "'";
@@ -99,11 +102,11 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
                   get(in, p.force) && get(in, p.torque) && get(in, p.radius) && get(in, p.mass) &&
                   get(in, p.inv_mass) && get(in, p.inv_inertia) && get(in, p.material) &&
                   get(in, p.family) && get(in, p.id) && get(in, p.wall_slots) &&
-                  get(in, p.wall_slot_mask) && get(in, contacts);
+                  get(in, p.wall_slot_mask) && get(in, p.mesh_slots) && get(in, contacts);
   if (!ok) return "checkpoint '" + path + "' is truncated";
   const std::size_t n = p.position.size();
   if (p.velocity.size() != n || p.id.size() != n || p.wall_slots.size() != n * kWallSlots ||
-      p.wall_slot_mask.size() != n)
+      p.wall_slot_mask.size() != n || p.mesh_slots.size() != n * kMeshSlots)
     return "checkpoint '" + path + "' is inconsistent";
   if (f.threads != g.threads)
     std::fprintf(stderr,

@@ -21,6 +21,7 @@ void ParticleStore::push_back(const ParticleSpec& s, double density_kg_m3, std::
   id.push_back(new_id);
   for (int k = 0; k < kWallSlots; ++k) wall_slots.push_back({});
   wall_slot_mask.push_back(0);
+  for (int k = 0; k < kMeshSlots; ++k) mesh_slots.push_back({});
 }
 
 namespace {
@@ -64,12 +65,18 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     for (int w = 0; w < kWallSlots; ++w)
       slots[k * kWallSlots + w] = wall_slots[std::size_t(order[k]) * kWallSlots + w];
   wall_slots.swap(slots);
+  std::vector<MeshContactSlot> mslots(mesh_slots.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int w = 0; w < kMeshSlots; ++w)
+      mslots[k * kMeshSlots + w] = mesh_slots[std::size_t(order[k]) * kMeshSlots + w];
+  mesh_slots.swap(mslots);
 }
 
 std::size_t ParticleStore::memory_bytes() const {
   return position.capacity() * sizeof(Vec3) * 5 + radius.capacity() * sizeof(double) * 4 +
          material.capacity() * sizeof(std::uint32_t) * 3 +
-         wall_slots.capacity() * sizeof(WallContactSlot) + wall_slot_mask.capacity();
+         wall_slots.capacity() * sizeof(WallContactSlot) + wall_slot_mask.capacity() +
+         mesh_slots.capacity() * sizeof(MeshContactSlot);
 }
 
 }  // namespace plowshare::dem

@@ -41,6 +41,30 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     auto faces = make_faces(ws, std::uint32_t(w));
     sim.faces_.insert(sim.faces_.end(), faces.begin(), faces.end());
   }
+  double mesh_cell_m = 0.0;
+  for (const auto& p : settings.particles) mesh_cell_m = std::max(mesh_cell_m, 2.0 * p.radius_m);
+  mesh_cell_m = std::max({mesh_cell_m, 2.0 * settings.expected_max_radius_m, 0.004});
+  for (std::size_t m = 0; m < settings.meshes.size(); ++m) {
+    MeshWallSettings ms = settings.meshes[m];
+    if (ms.material >= sim.materials_.size())
+      return R::failure("mesh wall '" + ms.name + "': material index out of range");
+    if (ms.rotation) {
+      ms.rotation->axis = ms.rotation->axis * (1.0 / norm(ms.rotation->axis));
+      ms.torque_reference_m = ms.rotation->origin_m;
+    }
+    auto geometry = MeshWallGeometry::create(ms, mesh_cell_m);
+    if (!geometry) return R::failure(geometry.error());
+    sim.meshes_.push_back(std::move(geometry.value()));
+    sim.triangle_force_sum_.emplace_back(ms.triangles.size(), Vec3{});
+    sim.settings_.meshes[m] = ms;
+  }
+  const std::size_t n_meshes = settings.meshes.size();
+  sim.mesh_loads_.assign(n_meshes, {});
+  sim.mesh_rotation_.assign(n_meshes, {});
+  sim.mesh_omega_.assign(n_meshes, {});
+  sim.mesh_origin_.assign(n_meshes, {});
+  sim.mesh_reference_.assign(n_meshes, {});
+  for (std::size_t m = 0; m < n_meshes; ++m) sim.mesh_reference_[m] = sim.settings_.meshes[m].torque_reference_m;
   sim.wall_enabled_.assign(settings.walls.size(), true);
   sim.wall_loads_.assign(settings.walls.size(), {});
   sim.wall_rotation_.assign(settings.walls.size(), {});
@@ -117,6 +141,16 @@ ParticleStore& Simulation::mutable_particles() {
 void Simulation::set_wall_enabled(std::size_t wall, bool enabled) {
   wall_enabled_.at(wall) = enabled;
   forces_valid_ = false;
+}
+
+double Simulation::mesh_angle_rad(std::size_t mesh) const {
+  const auto& r = settings_.meshes.at(mesh).rotation;
+  return r ? r->angle_rad(time_s()) : 0.0;
+}
+
+void Simulation::reset_triangle_forces() {
+  for (auto& t : triangle_force_sum_) std::fill(t.begin(), t.end(), Vec3{});
+  triangle_force_evaluations_ = 0;
 }
 
 double Simulation::wall_angle_rad(std::size_t wall) const {

@@ -88,6 +88,90 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
   }
 }
 
+void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force,
+                                 Vec3* mesh_torque, unsigned* mesh_count, std::size_t& overflow) {
+  const ParticleStore& p = particles_;
+  const Vec3 x = p.position[i];
+  const double r = p.radius[i];
+  MeshContactSlot* slots = const_cast<MeshContactSlot*>(&p.mesh_slots[i * kMeshSlots]);
+  std::uint8_t seen = 0;
+  auto& query = mesh_query_[tid];
+  auto& candidates = mesh_candidates_[tid];
+  auto& contributions = triangle_contributions_[tid];
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    const MeshWallSettings& ms = settings_.meshes[m];
+    const bool moving = ms.rotation.has_value();
+    const Vec3 origin = mesh_origin_[m];
+    const Vec3 x_rest = moving ? origin + mesh_rotation_[m].apply_inverse(x - origin) : x;
+    const std::size_t found = meshes_[m].sphere_contacts(x_rest, r, candidates, query);
+    if (found > candidates.size()) {
+      ++overflow;  // more triangles within reach than the buffer holds: none used, counted
+      continue;
+    }
+    for (std::size_t c = 0; c < found; ++c) {
+      const MeshContactCandidate& k = candidates[c];
+      if (!(k.distance_m > 0.0)) continue;  // centre on the surface: no normal
+      const Vec3 n_rest = (k.point - x_rest) * (1.0 / k.distance_m);
+      ContactGeometry g;
+      g.overlap_m = r - k.distance_m;
+      g.normal = moving ? mesh_rotation_[m].apply(n_rest) : n_rest;
+      g.effective_radius_m = r;
+      g.effective_mass_kg = p.mass[i];
+      g.lever_i = (r - 0.5 * g.overlap_m) * g.normal;
+      const Vec3 contact = x + g.lever_i;
+      const Vec3 omega_w = mesh_omega_[m];
+      const Vec3 v_wall = cross(omega_w, contact - origin);
+      g.relative_velocity = p.velocity[i] + cross(p.omega[i], g.lever_i) - v_wall;
+      g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
+      g.relative_omega = p.omega[i] - omega_w;
+      // The slot of this mesh whose last point is nearest, within half a radius; else a free one.
+      int slot = -1;
+      double best = 0.25 * r * r;
+      for (int s = 0; s < kMeshSlots; ++s) {
+        if (slots[s].mesh != int(m) || (seen >> s & 1)) continue;
+        const double d2 = norm2(slots[s].point_rest_m - k.point);
+        if (d2 < best) {
+          best = d2;
+          slot = s;
+        }
+      }
+      if (slot < 0) {
+        for (int s = 0; s < kMeshSlots; ++s) {
+          if (slots[s].mesh < 0) {
+            slot = s;
+            break;
+          }
+        }
+      }
+      ContactState scratch;
+      ContactState* state = &scratch;
+      if (slot >= 0) {
+        if (slots[slot].mesh != int(m)) {
+          slots[slot].mesh = int(m);
+          slots[slot].state = {};
+        }
+        slots[slot].point_rest_m = k.point;
+        seen |= std::uint8_t(1u << slot);
+        state = &slots[slot].state;
+      } else {
+        ++overflow;
+      }
+      const PairCoefficients& coeff = materials_.wall_pair(p.material[i], ms.material);
+      const ContactOutput out = evaluate_contact(g, coeff, settings_.models, *state, history_dt_s_);
+      const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
+      f += out.force_on_i;
+      t += cross(g.lever_i, lever_force) + out.couple_on_i;
+      mesh_force[m] -= out.force_on_i;
+      mesh_torque[m] -= cross(contact - mesh_reference_[m], lever_force) + out.couple_on_i;
+      ++mesh_count[m];
+      contributions.push_back({std::uint32_t(m), k.triangle, -out.force_on_i});
+    }
+  }
+  for (int s = 0; s < kMeshSlots; ++s) {
+    if (!(seen >> s & 1) && slots[s].mesh >= 0) slots[s] = {};
+  }
+}
+
 void Simulation::compute_forces(double history_dt_s) {
   history_dt_s_ = history_dt_s;
   ParticleStore& p = particles_;
@@ -113,7 +197,27 @@ void Simulation::compute_forces(double history_dt_s) {
     else
       face_mode_[fi] = kFaceStatic;
   }
+  const std::size_t n_meshes = meshes_.size();
+  for (std::size_t m = 0; m < n_meshes; ++m) {
+    const auto& rot = settings_.meshes[m].rotation;
+    if (!rot) continue;
+    mesh_rotation_[m] = Rotation::about(rot->axis, rot->angle_rad(t_now));
+    mesh_omega_[m] = rot->axis * rot->omega_rad_s(t_now);
+    mesh_origin_[m] = rot->origin_m;
+  }
   const int t_count = active_threads_;
+  if (n_meshes > 0) {
+    mesh_query_.resize(std::size_t(t_count));
+    mesh_candidates_.resize(std::size_t(t_count));
+    triangle_contributions_.resize(std::size_t(t_count));
+    for (int t = 0; t < t_count; ++t) {
+      mesh_candidates_[t].resize(32);
+      triangle_contributions_[t].clear();
+    }
+  }
+  thread_mesh_force_.assign(std::size_t(t_count) * n_meshes, {});
+  thread_mesh_torque_.assign(std::size_t(t_count) * n_meshes, {});
+  thread_mesh_count_.assign(std::size_t(t_count) * n_meshes, 0);
   thread_wall_force_.assign(std::size_t(t_count) * n_walls, {});
   thread_wall_torque_.assign(std::size_t(t_count) * n_walls, {});
   thread_wall_count_.assign(std::size_t(t_count) * n_walls, 0);
@@ -143,10 +247,15 @@ void Simulation::compute_forces(double history_dt_s) {
     unsigned* wc = thread_wall_count_.data() + tid * n_walls;
     std::size_t pp_contacts = 0;
     std::size_t overflow = 0;
+    std::size_t mesh_overflow = 0;
+    Vec3* mf = thread_mesh_force_.data() + tid * n_meshes;
+    Vec3* mt = thread_mesh_torque_.data() + tid * n_meshes;
+    unsigned* mc = thread_mesh_count_.data() + tid * n_meshes;
     for (std::uint32_t i = b0; i < b1; ++i) {
       Vec3 fi{};
       Vec3 ti{};
       if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow);
+      if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mc, mesh_overflow);
       const Vec3 xi = p.position[i];
       const double ri = p.radius[i];
       const std::uint32_t mi = p.material[i];
@@ -197,6 +306,7 @@ void Simulation::compute_forces(double history_dt_s) {
     }
     thread_counts_[tid * 3 + 0] = pp_contacts;
     thread_counts_[tid * 3 + 2] = overflow;
+    thread_counts_[tid * 3 + 1] = mesh_overflow;
 #pragma omp barrier
     // Gather the spilled contributions in thread order: a fixed order for a fixed partition.
 #pragma omp for schedule(static)
@@ -226,6 +336,24 @@ void Simulation::compute_forces(double history_dt_s) {
     }
     wall_contacts_ += load.contacts;
     wall_loads_[w] = load;
+  }
+  mesh_contacts_ = 0;
+  for (int t = 0; t < t_count; ++t) mesh_slot_overflows_ += thread_counts_[t * 3 + 1];
+  for (std::size_t m = 0; m < n_meshes; ++m) {
+    WallLoad load;
+    for (int t = 0; t < t_count; ++t) {
+      load.force_n += thread_mesh_force_[t * n_meshes + m];
+      load.torque_nm += thread_mesh_torque_[t * n_meshes + m];
+      load.contacts += thread_mesh_count_[t * n_meshes + m];
+    }
+    mesh_contacts_ += load.contacts;
+    mesh_loads_[m] = load;
+  }
+  if (n_meshes > 0) {
+    for (int t = 0; t < t_count; ++t) {
+      for (const auto& c : triangle_contributions_[t]) triangle_force_sum_[c.mesh][c.triangle] += c.force;
+    }
+    ++triangle_force_evaluations_;
   }
 }
 

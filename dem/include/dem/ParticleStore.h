@@ -18,6 +18,17 @@ struct WallContactSlot {
   ContactState state;
 };
 
+// A sphere can touch a mesh wall in several places (a concave corner of a blade); each contact
+// keeps its history in a slot matched, step to step, by the nearest contact point in the mesh's
+// rest frame, so that the history survives crossing from one triangle to the next.
+inline constexpr int kMeshSlots = 4;
+
+struct MeshContactSlot {
+  std::int32_t mesh = -1;  // mesh wall index, -1 when free
+  Vec3 point_rest_m;       // last contact point, in the mesh's rest frame
+  ContactState state;
+};
+
 // One sphere as the user gives it; the store derives mass and inertia from the material.
 struct ParticleSpec {
   Vec3 position_m;
@@ -46,6 +57,7 @@ struct ParticleStore {
   std::vector<WallContactSlot> wall_slots;  // kWallSlots per particle
   // Bit k set while wall slot k holds a contact: lets the hot loop skip free slots unread.
   std::vector<std::uint8_t> wall_slot_mask;
+  std::vector<MeshContactSlot> mesh_slots;  // kMeshSlots per particle
 
   std::size_t size() const { return position.size(); }
   void push_back(const ParticleSpec& spec, double density_kg_m3, std::uint32_t new_id);

@@ -56,6 +56,17 @@ class Simulation {
   const SimulationSettings& settings() const { return settings_; }
 
   const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
+  // Mesh walls: load of the last force evaluation (torque about the rotation origin, or the
+  // mesh's torque_reference_m when it does not move), and per triangle the particles' force
+  // summed over every evaluation since reset_triangle_forces() (divide by
+  // triangle_force_evaluations() for the mean: a force map over an output interval).
+  const std::vector<WallLoad>& mesh_loads() const { return mesh_loads_; }
+  const std::vector<Vec3>& triangle_force_sum(std::size_t mesh) const { return triangle_force_sum_.at(mesh); }
+  std::uint64_t triangle_force_evaluations() const { return triangle_force_evaluations_; }
+  void reset_triangle_forces();
+  double mesh_angle_rad(std::size_t mesh) const;
+  std::size_t mesh_contacts() const { return mesh_contacts_; }
+  std::size_t mesh_slot_overflows() const { return mesh_slot_overflows_; }
   void set_wall_enabled(std::size_t wall, bool enabled);
   double wall_angle_rad(std::size_t wall) const;
 
@@ -83,6 +94,8 @@ class Simulation {
   void compute_forces(double history_dt_s);
   void evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force, Vec3* wall_torque,
                       unsigned* wall_count, std::size_t& overflow) const;
+  void evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force, Vec3* mesh_torque,
+                       unsigned* mesh_count, std::size_t& overflow);
   ErrorText check_particle(const ParticleSpec& s) const;
 
   SimulationSettings settings_;
@@ -101,6 +114,28 @@ class Simulation {
   void find_face_candidates();
   std::vector<bool> wall_enabled_;
   std::vector<WallLoad> wall_loads_;
+  std::vector<MeshWallGeometry> meshes_;
+  std::vector<WallLoad> mesh_loads_;
+  std::vector<Rotation> mesh_rotation_;
+  std::vector<Vec3> mesh_omega_;
+  std::vector<Vec3> mesh_origin_;
+  std::vector<Vec3> mesh_reference_;
+  std::vector<std::vector<Vec3>> triangle_force_sum_;
+  std::uint64_t triangle_force_evaluations_ = 0;
+  // Per thread, reused every step: the grid query, the candidate contacts, the mesh loads and
+  // the per-triangle contributions (reduced in thread order, so sums are deterministic).
+  struct TriangleContribution {
+    std::uint32_t mesh, triangle;
+    Vec3 force;
+  };
+  std::vector<std::vector<std::uint32_t>> mesh_query_;
+  std::vector<std::vector<MeshContactCandidate>> mesh_candidates_;
+  std::vector<std::vector<TriangleContribution>> triangle_contributions_;
+  std::vector<Vec3> thread_mesh_force_;
+  std::vector<Vec3> thread_mesh_torque_;
+  std::vector<unsigned> thread_mesh_count_;
+  std::size_t mesh_contacts_ = 0;
+  std::size_t mesh_slot_overflows_ = 0;
   // Per-step wall kinematics (rest-to-world rotation, angular velocity vector).
   std::vector<Rotation> wall_rotation_;
   std::vector<Vec3> wall_omega_;

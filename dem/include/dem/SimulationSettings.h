@@ -4,6 +4,7 @@
 
 #include "dem/ContactModelSettings.h"
 #include "dem/Material.h"
+#include "dem/MeshWall.h"
 #include "dem/ParticleStore.h"
 #include "dem/Vec3.h"
 #include "dem/WallSettings.h"
@@ -17,6 +18,7 @@ struct SimulationSettings {
   std::vector<PairProperties> wall_pairs;      // material_a: particle, material_b: wall
   ContactModelSettings models;
   std::vector<WallSettings> walls;
+  std::vector<MeshWallSettings> meshes;  // triangle-mesh walls; wall_pairs give their coefficients
   std::vector<ParticleSpec> particles;
   Vec3 gravity_m_s2{0.0, 0.0, -9.81};
   double time_step_s = 0.0;             // 0: use the recommended step

@@ -1,0 +1,200 @@
+// Mesh walls in the contact loop: a plane meshed coarsely or finely must act exactly as the
+// analytic plane, the history must survive crossing triangles, and the force map must add up
+// to the mesh's load.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "DemTestSupport.h"
+
+namespace plowshare::dem {
+namespace {
+
+using test::sphere;
+using test::test_material;
+
+constexpr double kR = 2e-3;
+
+// The square [-L/2, L/2]^2 at z = 0, n x n cells, normals +z.
+MeshWallSettings meshed_floor(double L, int n) {
+  MeshWallSettings m;
+  m.name = "meshed floor";
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.vertices_m.push_back({-0.5 * L + L * i / n, -0.5 * L + L * j / n, 0.0});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      m.triangles.push_back({a, b, d});
+      m.triangles.push_back({a, d, c});
+    }
+  return m;
+}
+
+SimulationSettings base(const Material& mat, Vec3 x, Vec3 v) {
+  SimulationSettings s;
+  s.materials = {mat};
+  s.particles = {sphere(x, kR, v)};
+  s.time_step_s = 2e-6;
+  return s;
+}
+
+TEST(MeshWallSimulation, MeshedPlaneBouncesExactlyLikeTheAnalyticPlane) {
+  const Material mat = test_material(0.5, 0.5, 0.0, 1e7);
+  // Landing inside a cell, on an edge and on a vertex of the fine mesh.
+  for (const Vec3 x0 : {Vec3{0.0031, -0.0017, kR + 2e-4}, Vec3{0.004, 0.0013, kR + 2e-4}, Vec3{0.004, 0.004, kR + 2e-4}}) {
+    SimulationSettings analytic = base(mat, x0, {0.05, 0.0, -0.5});
+    analytic.walls = {test::floor_plane()};
+    Simulation a = test::make_simulation(analytic);
+    for (int cells : {1, 25}) {
+      SimulationSettings meshed = base(mat, x0, {0.05, 0.0, -0.5});
+      meshed.meshes = {meshed_floor(0.1, cells)};
+      Simulation m = test::make_simulation(meshed);
+      Simulation ref = test::make_simulation(analytic);
+      double worst_x = 0.0, worst_v = 0.0, worst_f = 0.0;
+      for (int k = 0; k < 2000; ++k) {
+        ref.step();
+        m.step();
+        worst_x = std::max(worst_x, norm(ref.particles().position[0] - m.particles().position[0]));
+        worst_v = std::max(worst_v, norm(ref.particles().velocity[0] - m.particles().velocity[0]));
+        worst_f = std::max(worst_f, norm(ref.wall_loads()[0].force_n - m.mesh_loads()[0].force_n));
+      }
+      EXPECT_LT(worst_x, 1e-12) << cells << " cells";
+      EXPECT_LT(worst_v, 1e-9) << cells << " cells";
+      EXPECT_LT(worst_f, 1e-9) << cells << " cells";
+      EXPECT_GT(ref.particles().velocity[0].z, 0.1);  // it did bounce
+      EXPECT_EQ(m.mesh_slot_overflows(), 0u);
+    }
+  }
+}
+
+TEST(MeshWallSimulation, SlidingToRollingAcrossTrianglesMatchesTheAnalyticPlane) {
+  // mu 0.3, v0 0.5 m/s: the sphere slides about 12 mm across 5 mm cells before it rolls, so
+  // the tangential history must be carried from triangle to triangle.
+  const double mu = 0.3, v0 = 0.5;
+  const Material mat = test_material(0.5, mu, 0.0, 1e8);
+  auto transition = [&](bool meshed) {
+    SimulationSettings s = base(mat, {-0.02, 0.0013, kR - 1e-7}, {});
+    if (meshed) {
+      s.meshes = {meshed_floor(0.1, 20)};
+    } else {
+      s.walls = {test::floor_plane()};
+    }
+    Simulation sim = test::make_simulation(s);
+    sim.run_steps(3000);  // settle onto the static overlap
+    sim.mutable_particles().velocity[0] = {v0, 0, 0};
+    const double t0 = sim.time_s();
+    double prev_slip = v0, prev_t = t0;
+    for (int k = 0; k < 100000; ++k) {
+      sim.step();
+      const auto& p = sim.particles();
+      const double lever = kR - 0.5 * (kR - p.position[0].z);
+      const double slip = p.velocity[0].x - p.omega[0].y * lever;
+      if (slip <= 0.0) {
+        const double f = prev_slip / (prev_slip - slip);
+        return std::pair{prev_t + f * (sim.time_s() - prev_t) - t0, p.velocity[0].x};
+      }
+      prev_slip = slip;
+      prev_t = sim.time_s();
+    }
+    return std::pair{-1.0, 0.0};
+  };
+  const auto [t_plane, v_plane] = transition(false);
+  const auto [t_mesh, v_mesh] = transition(true);
+  ASSERT_GT(t_plane, 0.0);
+  ASSERT_GT(t_mesh, 0.0);
+  // The issue asks for 0.5 %; the mesh reproduces the plane to round-off.
+  EXPECT_NEAR(t_mesh / t_plane, 1.0, 1e-9);
+  EXPECT_NEAR(v_mesh / v_plane, 1.0, 1e-9);
+  EXPECT_NEAR(v_mesh / v0, 5.0 / 7.0, 0.01);
+}
+
+TEST(MeshWallSimulation, ForceMapAddsUpToTheMeshLoad) {
+  const Material mat = test_material(0.5, 0.5, 0.0, 1e7);
+  SimulationSettings s;
+  s.materials = {mat};
+  s.time_step_s = 2e-6;
+  for (int k = 0; k < 20; ++k) s.particles.push_back(sphere({-0.02 + 0.002 * k, 0.001 * (k % 3), kR + 1e-4}, kR, {0, 0, -0.3}));
+  s.meshes = {meshed_floor(0.1, 20)};
+  Simulation sim = test::make_simulation(s);
+  Vec3 load_sum{};
+  for (int k = 0; k < 500; ++k) {
+    sim.step();
+    load_sum += sim.mesh_loads()[0].force_n;
+  }
+  Vec3 map_sum{};
+  for (const auto& f : sim.triangle_force_sum(0)) map_sum += f;
+  ASSERT_GT(std::abs(load_sum.z), 0.0);
+  // One force evaluation per step, plus the first one before the first step (no contact yet).
+  EXPECT_EQ(sim.triangle_force_evaluations(), 501u);
+  EXPECT_NEAR(norm(map_sum - load_sum) / norm(load_sum), 0.0, 1e-12);
+  sim.reset_triangle_forces();
+  EXPECT_EQ(sim.triangle_force_evaluations(), 0u);
+}
+
+}  // namespace
+}  // namespace plowshare::dem
+
+namespace plowshare::dem {
+namespace {
+
+MeshWallSettings paddle(Vec3 centre, Vec3 half) {
+  MeshWallSettings m;
+  m.name = "paddle";
+  for (int k = 0; k < 8; ++k) {
+    m.vertices_m.push_back({centre.x + (k & 1 ? half.x : -half.x), centre.y + (k >> 1 & 1 ? half.y : -half.y),
+                            centre.z + (k >> 2 & 1 ? half.z : -half.z)});
+  }
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
+  // Frictionless, undamped: the paddle's work -integral(omega . torque) dt is all the energy the
+  // bed gains (kinetic, gravitational and elastic), up to the integrator's error.
+  Material mat = test_material(1.0, 0.0, 0.0, 1e7);
+  SimulationSettings s;
+  s.materials = {mat};
+  s.models.damping = DampingModel::none;
+  s.models.rolling = RollingModel::none;
+  s.time_step_s = 1e-6;
+  s.walls = {test::box_wall({-0.03, -0.015, -0.03}, {0.03, 0.015, 0.03}, false)};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 6; ++k) {
+        const Vec3 x{-0.0235 + 0.0094 * i, -0.009 + 0.009 * j, -0.0235 + 0.0094 * k};
+        if (std::abs(x.z) < 0.006 && std::abs(x.x) < 0.02) continue;  // clear of the paddle
+        s.particles.push_back(sphere(x, kR));
+      }
+  MeshWallSettings blade = paddle({0, 0, 0}, {0.02, 0.012, 0.002});
+  RotationProfile spin;
+  spin.axis = {0, 1, 0};
+  spin.ramp_time_s = 0.002;
+  spin.final_omega_rad_s = 40.0;
+  blade.rotation = spin;
+  s.meshes = {blade};
+  Simulation sim = test::make_simulation(s);
+  const double e0 = sim.energies().total_j();
+  double work = 0.0;
+  auto power = [&] {
+    const auto& rot = *sim.settings().meshes[0].rotation;
+    const Vec3 w = rot.axis * rot.omega_rad_s(sim.time_s());
+    return -dot(w, sim.mesh_loads()[0].torque_nm);
+  };
+  double p_prev = power();
+  std::size_t touches = 0;
+  for (int k = 0; k < 30000; ++k) {
+    sim.step();
+    const double p_now = power();
+    work += 0.5 * (p_prev + p_now) * sim.time_step_s();
+    p_prev = p_now;
+    touches += sim.mesh_loads()[0].contacts;
+  }
+  const double gain = sim.energies().total_j() - e0;
+  ASSERT_GT(touches, 1000u);  // the paddle did hit the bed
+  ASSERT_GT(work, 1e-5);
+  EXPECT_NEAR(gain / work, 1.0, 0.02) << work;
+}
+
+}  // namespace
+}  // namespace plowshare::dem
