@@ -111,6 +111,23 @@ void Hdf5Output::on_start(const Simulation& sim) {
     add_series(g + "/torque", "N m", 3);
     add_series(g + "/angle", "rad", 1);
   }
+  if (!sim.settings().meshes.empty()) {
+    const hid_t meshes = H5Gcreate2(file_, "/timeseries/meshes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Gclose(meshes);
+  }
+  for (const auto& m : sim.settings().meshes) {
+    const std::string g = "meshes/" + m.name;
+    const hid_t group = H5Gcreate2(file_, ("/timeseries/" + g).c_str(), H5P_DEFAULT, H5P_DEFAULT,
+                                   H5P_DEFAULT);
+    write_string_attribute(group, "description",
+                           "load exerted by the particles on the mesh wall; torque about its "
+                           "rotation origin (or torque reference point)");
+    H5Gclose(group);
+    add_series(g + "/force", "N", 3);
+    add_series(g + "/torque", "N m", 3);
+    add_series(g + "/angle", "rad", 1);
+    add_series(g + "/contacts", "1", 1);
+  }
   const hid_t root = H5Gopen2(file_, "/", H5P_DEFAULT);
   write_double_attribute(root, "time_step_s", sim.time_step_s());
   write_string_attribute(root, "layout", "plowshare dem output 1 (docs/dem-output.md)");
@@ -139,6 +156,12 @@ void Hdf5Output::on_sample(const Simulation& sim) {
     push3(sim.wall_loads()[w].force_n);
     push3(sim.wall_loads()[w].torque_nm);
     push(sim.wall_angle_rad(w));
+  }
+  for (std::size_t m = 0; m < sim.mesh_loads().size(); ++m) {
+    push3(sim.mesh_loads()[m].force_n);
+    push3(sim.mesh_loads()[m].torque_nm);
+    push(sim.mesh_angle_rad(m));
+    push(double(sim.mesh_loads()[m].contacts));
   }
   if (++buffered_rows_ >= settings_.flush_every_samples) {
     flush_series();

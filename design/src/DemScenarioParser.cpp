@@ -57,7 +57,7 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
   c.file = file;
   const DemScenarioTable root(doc, file, "");
   root.allow_only({"simulation", "models", "material", "particle_pair", "wall_pair", "template",
-                   "particle", "insert", "wall", "output"});
+                   "particle", "insert", "wall", "mesh", "output"});
   auto sim = root.table("simulation");
   if (!sim) root.fail("simulation", "missing required table [simulation]");
   parse_simulation(*sim, s);
@@ -156,6 +156,8 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
 
   for_each_table(root, doc, "wall",
                  [&](const DemScenarioTable& t, std::size_t) { parse_wall(c, t, s); });
+  for_each_table(root, doc, "mesh",
+                 [&](const DemScenarioTable& t, std::size_t) { parse_mesh(c, t, s); });
   for_each_table(root, doc, "insert", [&](const DemScenarioTable& t, std::size_t i) {
     parse_insert(c, t, s, i);
   });

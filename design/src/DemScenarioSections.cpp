@@ -1,8 +1,11 @@
 #include "DemScenarioSections.h"
 
 #include <cmath>
+#include <filesystem>
 
 #include "dem/ContactModelRegistry.h"
+#include "geometry/GeometryError.h"
+#include "geometry/MeshIO.h"
 
 namespace plowshare::design::scenario {
 
@@ -125,20 +128,49 @@ void parse_wall(const Context& c, const DemScenarioTable& t, DemScenario& s) {
   } else {
     t.fail("kind", "must be \"plane\", \"box\" or \"cylinder\"");
   }
-  if (auto r = t.table("rotation")) {
-    r->allow_only({"origin_m", "axis", "omega_rad_s", "ramp_time_s", "start_time_s"});
-    dem::RotationProfile p;
-    p.origin_m = r->vec3("origin_m");
-    p.axis = r->vec3("axis");
-    if (!(norm(p.axis) > 0.0)) r->fail("axis", "must be non-zero");
-    p.final_omega_rad_s = r->number("omega_rad_s");
-    p.ramp_time_s = r->non_negative_or("ramp_time_s", 0.0);
-    p.start_time_s = r->non_negative_or("start_time_s", 0.0);
-    w.rotation = p;
-  }
+  if (auto r = t.table("rotation")) w.rotation = parse_rotation(*r);
   for (const auto& other : s.simulation.walls)
     if (other.name == w.name) t.fail("name", "duplicate wall name '" + w.name + "'");
   s.simulation.walls.push_back(w);
+}
+
+dem::RotationProfile parse_rotation(const DemScenarioTable& r) {
+  r.allow_only({"origin_m", "axis", "omega_rad_s", "ramp_time_s", "start_time_s"});
+  dem::RotationProfile p;
+  p.origin_m = r.vec3("origin_m");
+  p.axis = r.vec3("axis");
+  if (!(norm(p.axis) > 0.0)) r.fail("axis", "must be non-zero");
+  p.final_omega_rad_s = r.number("omega_rad_s");
+  p.ramp_time_s = r.non_negative_or("ramp_time_s", 0.0);
+  p.start_time_s = r.non_negative_or("start_time_s", 0.0);
+  return p;
+}
+
+void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s) {
+  t.allow_only({"name", "material", "file", "scale", "translate_m", "rotation"});
+  dem::MeshWallSettings m;
+  m.name = t.string("name");
+  m.material = material_ref(c, t, "material");
+  const std::filesystem::path file =
+      std::filesystem::path(c.file).parent_path() / t.string("file");
+  const double scale = t.number_or("scale", 1.0);
+  if (!(scale > 0.0)) t.fail("scale", "must be > 0");
+  const dem::Vec3 shift = t.vec3_or("translate_m", {});
+  geometry::LoadedMesh loaded;
+  try {
+    loaded = geometry::read_mesh(file);
+  } catch (const geometry::GeometryError& e) {
+    t.fail("file", e.what());
+  }
+  for (const auto& v : loaded.mesh.vertices) m.vertices_m.push_back(dem::Vec3{v.x, v.y, v.z} * scale + shift);
+  m.triangles = loaded.mesh.triangles;
+  m.face_patch = loaded.mesh.face_patch;
+  m.patch_names = loaded.mesh.patch_names;
+  if (auto r = t.table("rotation")) m.rotation = parse_rotation(*r);
+  if (auto e = m.validate()) t.fail("file", *e);
+  for (const auto& other : s.simulation.meshes)
+    if (other.name == m.name) t.fail("name", "duplicate mesh name '" + m.name + "'");
+  s.simulation.meshes.push_back(std::move(m));
 }
 
 void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index) {

@@ -30,6 +30,9 @@ dem::Region parse_region(const DemScenarioTable& parent, std::string_view key);
 void parse_simulation(const DemScenarioTable& t, DemScenario& s);
 void parse_models(const DemScenarioTable& t, DemScenario& s);
 void parse_wall(const Context& c, const DemScenarioTable& t, DemScenario& s);
+// [[mesh]]: a triangle-mesh wall read from an STL/OBJ/PLY file (relative to the scenario).
+void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s);
+dem::RotationProfile parse_rotation(const DemScenarioTable& r);
 void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index);
 
 }  // namespace plowshare::design::scenario

@@ -1,0 +1,95 @@
+// [[mesh]] in a DEM scenario: a mesh file becomes a rotating mesh wall, and its loads reach
+// the output; a missing or broken file is refused with file, line and key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "design/DemScenario.h"
+#include "design/DemScenarioRunner.h"
+#include "geometry/MeshIO.h"
+#include "geometry/Primitives.h"
+
+namespace plowshare::design {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kScenario = R"(
+[simulation]
+duration_s = 0.02
+time_step_s = 1e-5
+
+[[material]]
+name = "soda"
+youngs_modulus_pa = 5.2e5
+density_kg_m3 = 2200
+restitution = 0.5
+friction = 0.5
+
+[[template]]
+name = "grain"
+material = "soda"
+radius_m = 0.002
+
+[[particle]]
+template = "grain"
+position_m = [0.01, 0.0, 0.0025]
+velocity_m_s = [0.0, 0.0, -0.2]
+
+[[mesh]]
+name = "paddle"
+material = "soda"
+file = "paddle.stl"
+rotation = { origin_m = [0, 0, 0.02], axis = [0, 1, 0], omega_rad_s = 5.0 }
+
+[output]
+file = "paddle.h5"
+sample_every_s = 0.001
+)";
+
+fs::path scratch() {
+  const fs::path dir = fs::temp_directory_path() / "plowshare-dem-mesh" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+TEST(DemScenarioMesh, MeshFileBecomesARotatingMeshWall) {
+  const fs::path dir = scratch();
+  // A plate below the sphere, 20 mm from the axis.
+  geometry::write_mesh(geometry::make_box_mesh({0.0, 0.0, -0.001}, {0.06, 0.03, 0.002}, 0.01), dir / "paddle.stl");
+  std::ofstream(dir / "paddle.toml") << kScenario;
+  std::ifstream in(dir / "paddle.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  auto parsed = parse_dem_scenario(text.str(), (dir / "paddle.toml").string(), "");
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  ASSERT_EQ(parsed->simulation.meshes.size(), 1u);
+  EXPECT_EQ(parsed->simulation.meshes[0].triangles.size(), 2u * (6 * 3 + 6 * 1 + 3 * 1) * 2);
+  EXPECT_TRUE(parsed->simulation.meshes[0].rotation.has_value());
+  std::ostringstream log;
+  EXPECT_EQ(run_dem_scenario_file((dir / "paddle.toml").string(), dir.string(), log), 0) << log.str();
+  EXPECT_TRUE(fs::exists(dir / "paddle.h5"));
+}
+
+TEST(DemScenarioMesh, MissingOrOpenMeshFileIsRefusedWithTheLine) {
+  const fs::path dir = scratch();
+  auto parsed = parse_dem_scenario(kScenario, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.error().find("case.toml:"), std::string::npos) << parsed.error();
+  EXPECT_NE(parsed.error().find("mesh[0].file"), std::string::npos) << parsed.error();
+  EXPECT_NE(parsed.error().find("no such file"), std::string::npos) << parsed.error();
+  geometry::TriangleMesh open = geometry::make_box_mesh({0, 0, 0}, {0.01, 0.01, 0.01}, 0.01);
+  open.triangles.pop_back();
+  open.face_patch.pop_back();
+  geometry::write_mesh(open, dir / "paddle.stl");
+  parsed = parse_dem_scenario(kScenario, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.error().find("open:"), std::string::npos) << parsed.error();
+}
+
+}  // namespace
+}  // namespace plowshare::design
