@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "dem/ContactModelRegistry.h"
+#include "dem/LammpsDataFile.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
 
@@ -215,6 +216,18 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
     f.density_kg_m3 = s.simulation.materials[tp.material].density_kg_m3;
     s.random_fills.push_back(f);
     s.random_fill_locations.push_back(t.location());
+  } else if (kind == "lammps_data") {
+    // The exact particles of a peer deck (LAMMPS/LIGGGHTS atom_style granular data file); the
+    // template gives their material, the file their radii, positions and velocities.
+    t.allow_only({"kind", "template", "file", "family"});
+    const std::filesystem::path file = std::filesystem::path(c.file).parent_path() / t.string("file");
+    auto data = dem::read_lammps_granular_data(file.string());
+    if (!data) t.fail("file", data.error());
+    for (auto p : data->particles) {
+      p.material = tp.material;
+      p.family = family;
+      s.simulation.particles.push_back(p);
+    }
   } else if (kind == "inflow") {
     t.allow_only({"kind", "template", "region", "mass_rate_kg_s", "start_time_s", "end_time_s",
                   "seed", "velocity_m_s", "family"});
@@ -233,7 +246,7 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
     f.seed = std::uint64_t(t.integer_or("seed", std::int64_t(index) + 1));
     s.inflows.push_back(f);
   } else {
-    t.fail("kind", "must be \"hcp\", \"random\" or \"inflow\"");
+    t.fail("kind", "must be \"hcp\", \"random\", \"inflow\" or \"lammps_data\"");
   }
 }
 

@@ -93,3 +93,27 @@ TEST(DemScenarioMesh, MissingOrOpenMeshFileIsRefusedWithTheLine) {
 
 }  // namespace
 }  // namespace plowshare::design
+
+namespace plowshare::design {
+namespace {
+
+TEST(DemScenarioMesh, PeerDataFileGivesTheExactParticles) {
+  const fs::path dir = scratch();
+  std::ofstream(dir / "peer.data") << "LIGGGHTS data file\n\n2 atoms\n1 atom types\n\n"
+                                      "-1 1 xlo xhi\n-1 1 ylo yhi\n-1 1 zlo zhi\n\nAtoms\n\n"
+                                      "2 1 0.004 2200 0.02 0.0 0.01\n1 1 0.004 2200 0.01 0.0 0.01\n";
+  std::string text = kScenario;
+  text.replace(text.find("[[mesh]]"), text.find("[output]") - text.find("[[mesh]]"),
+               "[[insert]]\nkind = \"lammps_data\"\ntemplate = \"grain\"\nfile = \"peer.data\"\n\n");
+  auto parsed = parse_dem_scenario(text, (dir / "case.toml").string(), "");
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  ASSERT_EQ(parsed->simulation.particles.size(), 3u);  // the explicit one and the file's two
+  EXPECT_DOUBLE_EQ(parsed->simulation.particles[1].position_m.x, 0.01);  // id order
+  text.replace(text.find("peer.data"), 9, "nothing.data");
+  parsed = parse_dem_scenario(text, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.error().find("insert[0].file"), std::string::npos) << parsed.error();
+}
+
+}  // namespace
+}  // namespace plowshare::design
