@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""Overlays the plow torque of our engine's run of the LIGGGHTS peer plow deck on LIGGGHTS'
+own series and prints the agreement figures.
+
+  /usr/bin/python3 scripts/compare_peer_plow.py OUR.h5 LIGGGHTS_plow_ft.txt OUT.png [t_start_s]
+
+Needs Debian's python3-h5py and python3-matplotlib. OUR.h5: `design-study dem` output of the
+peer plow scenario (meshes/plow); the plow starts turning at t_start_s (default 0.3). The
+LIGGGHTS file holds 1 ms averages: step, t, angle_deg, Fx, Fy, Fz, Tx, Ty, Tz. Both torques are
+exerted by the particles on the plow about the shaft axis (y); the drive torque is -Ty.
+"""
+import sys
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main():
+    ours, peer, out = sys.argv[1:4]
+    t0 = float(sys.argv[4]) if len(sys.argv) > 4 else 0.3
+    with h5py.File(ours, "r") as f:
+        t = f["timeseries/time"][:]
+        ty = f["timeseries/meshes/plow/torque"][:, 1]
+    ours_t = [ti - t0 for ti in t if ti >= t0 - 1e-12]
+    ours_drive = [-ty[k] for k, ti in enumerate(t) if ti >= t0 - 1e-12]
+    rows = [list(map(float, line.split())) for line in open(peer) if line.strip() and not line.startswith("#")]
+    peer_t = [r[1] for r in rows]
+    peer_drive = [-r[7] for r in rows]
+    # Our samples are instantaneous every output interval; average over the peer's 1 ms bins.
+    binned = []
+    for tp in peer_t:
+        vals = [d for tt, d in zip(ours_t, ours_drive) if tp - 1e-3 < tt <= tp + 1e-9]
+        binned.append(sum(vals) / len(vals) if vals else float("nan"))
+    pairs = [(a, b) for a, b in zip(binned, peer_drive) if a == a]
+    peak_peer = max(peer_drive)
+    peak_ours = max(a for a, _ in pairs)
+    rms = (sum((a - b) ** 2 for a, b in pairs) / len(pairs)) ** 0.5
+    print("samples compared: %d" % len(pairs))
+    print("peak drive torque: ours %.2f N m, LIGGGHTS %.2f N m, ratio %.3f" % (peak_ours, peak_peer, peak_ours / peak_peer))
+    print("rms difference: %.2f N m = %.1f %% of the LIGGGHTS peak" % (rms, 100 * rms / peak_peer))
+    plt.figure(figsize=(7, 4))
+    plt.plot(peer_t, peer_drive, label="LIGGGHTS 3.8 (1 ms means)")
+    plt.plot(peer_t, binned, label="plowshare (1 ms means)")
+    plt.xlabel("time since the plow starts [s]")
+    plt.ylabel("drive torque -T_y [N m]")
+    plt.legend()
+    plt.tight_layout()
+    plt.savefig(out, dpi=90)
+
+
+if __name__ == "__main__":
+    main()
