@@ -6,6 +6,28 @@
 #include "dem/Simulation.h"
 
 namespace plowshare::dem {
+namespace {
+
+// Contact of sphere i with a rigid surface (analytic wall or mesh) turning at omega_w about
+// origin: `normal` points from the centre to the surface, `distance_m` is centre to surface.
+inline ContactGeometry rigid_surface_contact(const ParticleStore& p, std::size_t i, const Vec3& normal,
+                                             double distance_m, const Vec3& omega_w, const Vec3& origin) {
+  const double r = p.radius[i];
+  ContactGeometry g;
+  g.overlap_m = r - distance_m;
+  g.normal = normal;
+  g.effective_radius_m = r;
+  g.effective_mass_kg = p.mass[i];
+  g.lever_i = (r - 0.5 * g.overlap_m) * normal;
+  const Vec3 contact = p.position[i] + g.lever_i;
+  g.relative_velocity = p.velocity[i] + cross(p.omega[i], g.lever_i) - cross(omega_w, contact - origin);
+  // Relative rolling of the sphere on the surface: zero when both turn together.
+  g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
+  g.relative_omega = p.omega[i] - omega_w;
+  return g;
+}
+
+}  // namespace
 
 void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force,
                                 Vec3* wall_torque, unsigned* wall_count,
@@ -38,19 +60,9 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
       if (!face_distance(face, x_rest, fd)) continue;
       if (fd.distance_m >= r || fd.distance_m <= -r) continue;
     }
-    ContactGeometry g;
-    g.overlap_m = r - fd.distance_m;
-    g.normal = moving ? wall_rotation_[w].apply(fd.toward_wall) : fd.toward_wall;
-    g.effective_radius_m = r;
-    g.effective_mass_kg = p.mass[i];
-    g.lever_i = (r - 0.5 * g.overlap_m) * g.normal;
+    const Vec3 normal = moving ? wall_rotation_[w].apply(fd.toward_wall) : fd.toward_wall;
+    const ContactGeometry g = rigid_surface_contact(p, i, normal, fd.distance_m, wall_omega_[w], origin);
     const Vec3 contact = x + g.lever_i;
-    const Vec3 omega_w = wall_omega_[w];
-    const Vec3 v_wall = cross(omega_w, contact - origin);
-    g.relative_velocity = p.velocity[i] + cross(p.omega[i], g.lever_i) - v_wall;
-    // Relative rolling of the sphere on the wall: zero when both turn together.
-    g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
-    g.relative_omega = p.omega[i] - omega_w;
 
     int slot = -1;
     for (int k = 0; k < kWallSlots; ++k)
@@ -112,18 +124,9 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       const MeshContactCandidate& k = candidates[c];
       if (!(k.distance_m > 0.0)) continue;  // centre on the surface: no normal
       const Vec3 n_rest = (k.point - x_rest) * (1.0 / k.distance_m);
-      ContactGeometry g;
-      g.overlap_m = r - k.distance_m;
-      g.normal = moving ? mesh_rotation_[m].apply(n_rest) : n_rest;
-      g.effective_radius_m = r;
-      g.effective_mass_kg = p.mass[i];
-      g.lever_i = (r - 0.5 * g.overlap_m) * g.normal;
+      const Vec3 normal = moving ? mesh_rotation_[m].apply(n_rest) : n_rest;
+      const ContactGeometry g = rigid_surface_contact(p, i, normal, k.distance_m, mesh_omega_[m], origin);
       const Vec3 contact = x + g.lever_i;
-      const Vec3 omega_w = mesh_omega_[m];
-      const Vec3 v_wall = cross(omega_w, contact - origin);
-      g.relative_velocity = p.velocity[i] + cross(p.omega[i], g.lever_i) - v_wall;
-      g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
-      g.relative_omega = p.omega[i] - omega_w;
       // The slot of this mesh whose last point is nearest, within half a radius; else a free one.
       int slot = -1;
       double best = 0.25 * r * r;
