@@ -125,6 +125,7 @@ void Hdf5Output::on_start(const Simulation& sim) {
     H5Gclose(group);
     add_series(g + "/force", "N", 3);
     add_series(g + "/torque", "N m", 3);
+    add_series(g + "/torque_from_forces", "N m", 3);
     add_series(g + "/angle", "rad", 1);
     add_series(g + "/contacts", "1", 1);
   }
@@ -160,6 +161,7 @@ void Hdf5Output::on_sample(const Simulation& sim) {
   for (std::size_t m = 0; m < sim.mesh_loads().size(); ++m) {
     push3(sim.mesh_loads()[m].force_n);
     push3(sim.mesh_loads()[m].torque_nm);
+    push3(sim.mesh_loads()[m].force_torque_nm);
     push(sim.mesh_angle_rad(m));
     push(double(sim.mesh_loads()[m].contacts));
   }

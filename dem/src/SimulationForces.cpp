@@ -101,7 +101,8 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
 }
 
 void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force,
-                                 Vec3* mesh_torque, unsigned* mesh_count, std::size_t& overflow) {
+                                 Vec3* mesh_torque, Vec3* mesh_force_torque, unsigned* mesh_count,
+                                 std::size_t& overflow) {
   const ParticleStore& p = particles_;
   const Vec3 x = p.position[i];
   const double r = p.radius[i];
@@ -166,6 +167,7 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       t += cross(g.lever_i, lever_force) + out.couple_on_i;
       mesh_force[m] -= out.force_on_i;
       mesh_torque[m] -= cross(contact - mesh_reference_[m], lever_force) + out.couple_on_i;
+      mesh_force_torque[m] -= cross(contact - mesh_reference_[m], out.force_on_i);
       ++mesh_count[m];
       contributions.push_back({std::uint32_t(m), k.triangle, -out.force_on_i});
     }
@@ -221,6 +223,7 @@ void Simulation::compute_forces(double history_dt_s) {
   thread_mesh_force_.assign(std::size_t(t_count) * n_meshes, {});
   thread_mesh_torque_.assign(std::size_t(t_count) * n_meshes, {});
   thread_mesh_count_.assign(std::size_t(t_count) * n_meshes, 0);
+  thread_mesh_force_torque_.assign(std::size_t(t_count) * n_meshes, {});
   thread_wall_force_.assign(std::size_t(t_count) * n_walls, {});
   thread_wall_torque_.assign(std::size_t(t_count) * n_walls, {});
   thread_wall_count_.assign(std::size_t(t_count) * n_walls, 0);
@@ -254,11 +257,12 @@ void Simulation::compute_forces(double history_dt_s) {
     Vec3* mf = thread_mesh_force_.data() + tid * n_meshes;
     Vec3* mt = thread_mesh_torque_.data() + tid * n_meshes;
     unsigned* mc = thread_mesh_count_.data() + tid * n_meshes;
+    Vec3* mft = thread_mesh_force_torque_.data() + tid * n_meshes;
     for (std::uint32_t i = b0; i < b1; ++i) {
       Vec3 fi{};
       Vec3 ti{};
       if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow);
-      if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mc, mesh_overflow);
+      if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow);
       const Vec3 xi = p.position[i];
       const double ri = p.radius[i];
       const std::uint32_t mi = p.material[i];
@@ -347,6 +351,7 @@ void Simulation::compute_forces(double history_dt_s) {
     for (int t = 0; t < t_count; ++t) {
       load.force_n += thread_mesh_force_[t * n_meshes + m];
       load.torque_nm += thread_mesh_torque_[t * n_meshes + m];
+      load.force_torque_nm += thread_mesh_force_torque_[t * n_meshes + m];
       load.contacts += thread_mesh_count_[t * n_meshes + m];
     }
     mesh_contacts_ += load.contacts;

@@ -120,6 +120,9 @@ TEST(MeshWallSimulation, ForceMapAddsUpToTheMeshLoad) {
   for (int k = 0; k < 500; ++k) {
     sim.step();
     load_sum += sim.mesh_loads()[0].force_n;
+    // Without rolling resistance the torque from the forces alone is the whole torque.
+    ASSERT_LE(norm(sim.mesh_loads()[0].torque_nm - sim.mesh_loads()[0].force_torque_nm),
+              1e-12 * (1.0 + norm(sim.mesh_loads()[0].torque_nm)));
   }
   Vec3 map_sum{};
   for (const auto& f : sim.triangle_force_sum(0)) map_sum += f;

@@ -93,9 +93,15 @@ TEST(Walls, BoxOpenTopLetsParticlesOut) {
   sim.run_steps(20000);
   const auto& p = sim.particles();
   for (std::size_t i = 0; i < 2; ++i) {
-    if (p.id[i] == 0) EXPECT_GT(p.position[i].z, 0.02);
-    if (p.id[i] == 1) EXPECT_GT(p.position[i].y, 0.0);
-    if (p.id[i] == 1) EXPECT_LT(p.position[i].y, 0.01);
+    if (p.id[i] == 0) {
+      EXPECT_GT(p.position[i].z, 0.02);
+    }
+    if (p.id[i] == 1) {
+      EXPECT_GT(p.position[i].y, 0.0);
+    }
+    if (p.id[i] == 1) {
+      EXPECT_LT(p.position[i].y, 0.01);
+    }
   }
 }
 

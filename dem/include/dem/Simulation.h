@@ -95,7 +95,7 @@ class Simulation {
   void evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force, Vec3* wall_torque,
                       unsigned* wall_count, std::size_t& overflow) const;
   void evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force, Vec3* mesh_torque,
-                       unsigned* mesh_count, std::size_t& overflow);
+                       Vec3* mesh_force_torque, unsigned* mesh_count, std::size_t& overflow);
   ErrorText check_particle(const ParticleSpec& s) const;
 
   SimulationSettings settings_;
@@ -134,6 +134,7 @@ class Simulation {
   std::vector<Vec3> thread_mesh_force_;
   std::vector<Vec3> thread_mesh_torque_;
   std::vector<unsigned> thread_mesh_count_;
+  std::vector<Vec3> thread_mesh_force_torque_;
   std::size_t mesh_contacts_ = 0;
   std::size_t mesh_slot_overflows_ = 0;
   // Per-step wall kinematics (rest-to-world rotation, angular velocity vector).

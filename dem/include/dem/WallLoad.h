@@ -8,6 +8,9 @@ namespace plowshare::dem {
 struct WallLoad {
   Vec3 force_n;
   Vec3 torque_nm;  // about the wall's torque reference point, rolling torques included
+  // The same torque from the contact forces alone, without the rolling-resistance torques:
+  // what LIGGGHTS' mesh/surface/stress reports (mesh walls only).
+  Vec3 force_torque_nm;
   unsigned contacts = 0;
 };
 
