@@ -23,7 +23,12 @@ def main():
     t0 = float(sys.argv[4]) if len(sys.argv) > 4 else 0.3
     with h5py.File(ours, "r") as f:
         t = f["timeseries/time"][:]
-        ty = f["timeseries/meshes/plow/torque"][:, 1]
+        # LIGGGHTS' mesh/surface/stress torque is r x F without rolling torques: compare that.
+        key = "timeseries/meshes/plow/torque_from_forces"
+        if key not in f:
+            key = "timeseries/meshes/plow/torque"
+        print("our torque series: %s" % key)
+        ty = f[key][:, 1]
     ours_t = [ti - t0 for ti in t if ti >= t0 - 1e-12]
     ours_drive = [-ty[k] for k, ti in enumerate(t) if ti >= t0 - 1e-12]
     rows = [list(map(float, line.split())) for line in open(peer) if line.strip() and not line.startswith("#")]
