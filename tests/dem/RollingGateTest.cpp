@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/MaterialTable.h"
 #include "dem/RollingResistance.h"
 
 using namespace plowshare::dem;
@@ -17,9 +18,18 @@ TEST(RollingGate, SwitchesOnAtDemEnginesCollisionTime) {
   const double beta = ln_e / std::sqrt(ln_e * ln_e + std::numbers::pi * std::numbers::pi);
   const double k = 4.0 / 3.0 * E_star * std::pow(r_star, 0.25);
   const double t_gate = std::numbers::pi * std::sqrt(m_star / (k * (1.0 - 1.25 * beta * beta)));
-  PairCoefficients c;
-  c.rolling_resistance = 0.3;
-  c.rolling_gate_factor = std::numbers::pi / std::sqrt(4.0 / 3.0 * E_star * (1.0 - 1.25 * beta * beta));
+  // The coefficients as the engine derives them from the material (not rebuilt here).
+  Material mat;
+  mat.name = "soda";
+  mat.youngs_modulus_pa = E;
+  mat.poisson_ratio = nu;
+  mat.density_kg_m3 = 2200.0;
+  mat.restitution = e;
+  mat.friction = 0.5;
+  mat.rolling_resistance = 0.3;
+  auto table = MaterialTable::create({mat}, {}, {}, DampingModel::restitution_paper);
+  ASSERT_TRUE(table) << table.error();
+  const PairCoefficients c = table->particle_pair(0, 0);
   const ConstantTorqueRollingParams on;
   const Vec3 rolling{1.0, 0.0, 0.0};
   EXPECT_EQ(norm(ConstantTorqueRolling::torque_only_force(c, on, 10.0, 0.99 * t_gate, r_star, m_star, rolling)), 0.0);
