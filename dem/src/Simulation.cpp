@@ -85,10 +85,23 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     TimeStepAdvice a;
     a.rayleigh_time_s = 1e300;
     a.hertz_time_s = 1e300;
+    // Rayleigh and particle-pair times for the materials particles can have (those no wall
+    // uses, and those the particles use); wall impacts with each wall's own material, so that
+    // a stiff steel wall does not shrink the step as if the particles were steel.
+    std::vector<bool> wall_material(sim.materials_.size(), false), particle_material(sim.materials_.size(), false);
+    for (const auto& w : settings.walls) wall_material.at(w.material) = true;
+    for (const auto& ms : settings.meshes) wall_material.at(ms.material) = true;
+    for (const auto& p : settings.particles) particle_material.at(p.material) = true;
     for (unsigned m = 0; m < sim.materials_.size(); ++m) {
-      a.rayleigh_time_s = std::min(a.rayleigh_time_s, rayleigh_time_s(sim.materials_.material(m), r_min));
-      a.hertz_time_s = std::min(a.hertz_time_s, hertz_contact_time_s(sim.materials_.material(m), r_min,
-                                                                     settings.max_impact_speed_m_s));
+      if (wall_material[m] && !particle_material[m]) continue;
+      const Material& pm = sim.materials_.material(m);
+      a.rayleigh_time_s = std::min(a.rayleigh_time_s, rayleigh_time_s(pm, r_min));
+      a.hertz_time_s = std::min(a.hertz_time_s, hertz_contact_time_s(pm, r_min, settings.max_impact_speed_m_s));
+      for (unsigned w = 0; w < sim.materials_.size(); ++w) {
+        if (!wall_material[w]) continue;
+        a.hertz_time_s = std::min(a.hertz_time_s, hertz_wall_contact_time_s(pm, sim.materials_.material(w), r_min,
+                                                                            settings.max_impact_speed_m_s));
+      }
     }
     a.recommended_s = std::min(0.1 * a.rayleigh_time_s, a.hertz_time_s / 50.0);
     a.safe_limit_s = std::min(0.2 * a.rayleigh_time_s, a.hertz_time_s / 20.0);

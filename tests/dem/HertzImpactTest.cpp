@@ -190,5 +190,37 @@ TEST(HertzImpact, ObliqueImpactConservesLinearMomentum) {
   EXPECT_LT(norm(after - before) / scale, 1e-12);
 }
 
+TEST(HertzImpact, SphereOnAStifferWallLastsTheWallContactTime) {
+  // A soft sphere on a steel wall: the impact lasts the Hertz time of R* = R, m* = m and the
+  // E* of both materials, which the time-step advice uses for walls.
+  SimulationSettings s;
+  s.materials = {test_material(), test_material()};
+  s.materials[1].youngs_modulus_pa = 2e11;
+  s.materials[1].density_kg_m3 = 7800.0;
+  s.models.damping = DampingModel::none;
+  s.gravity_m_s2 = {};
+  s.walls = {test::floor_plane()};
+  s.walls[0].material = 1;
+  const double v = 0.5;
+  s.particles = {sphere({0, 0, kRadius * 1.0001}, kRadius, {0, 0, -v})};
+  const double expected = hertz_wall_contact_time_s(s.materials[0], s.materials[1], kRadius, v);
+  s.time_step_s = expected / 2000.0;
+  Simulation sim = test::make_simulation(s);
+  int steps_in_contact = 0;
+  for (int k = 0; k < 100000; ++k) {
+    sim.step();
+    if (sim.wall_contacts() > 0) {
+      ++steps_in_contact;
+    } else if (steps_in_contact > 0) {
+      break;
+    }
+  }
+  EXPECT_NEAR(steps_in_contact * sim.time_step_s(), expected, 0.01 * expected);
+  // Same material on both sides: R* and m* twice the pair's give a time 2^(1/5) longer.
+  EXPECT_NEAR(hertz_wall_contact_time_s(s.materials[0], s.materials[0], kRadius, v) /
+                  hertz_contact_time_s(s.materials[0], kRadius, v),
+              std::pow(2.0, 0.2), 1e-12);
+}
+
 }  // namespace
 }  // namespace plowshare::dem

@@ -127,6 +127,24 @@ TEST(TimeStep, RayleighTimeMatchesThePeerFigureAndWarns) {
                             hertz_contact_time_s(soda, 0.002, 1.0) / 50.0));
 }
 
+TEST(TimeStep, AStiffWallMaterialLimitsOnlyTheWallImpact) {
+  // Steel is 4e5 times stiffer than baking soda: its Rayleigh time would give a step about
+  // 75 times shorter, although no steel particle exists.
+  Material soda{"baking_soda", 5.2e5, 0.3, 2200.0, 0.5, 0.77, 0.3};
+  Material steel{"steel", 2e11, 0.3, 7800.0, 0.5, 0.5, 0.0};
+  SimulationSettings s;
+  s.materials = {soda, steel};
+  s.walls = {test::floor_plane(-0.01)};
+  s.walls[0].material = 1;
+  s.particles = {sphere({0, 0, 0}, 0.005)};
+  s.max_impact_speed_m_s = 4.7;
+  const Simulation sim = test::make_simulation(s);
+  const double hertz = std::min(hertz_contact_time_s(soda, 0.005, 4.7),
+                                hertz_wall_contact_time_s(soda, steel, 0.005, 4.7));
+  EXPECT_DOUBLE_EQ(sim.time_step_s(), std::min(0.1 * rayleigh_time_s(soda, 0.005), hertz / 50.0));
+  EXPECT_GT(sim.time_step_s(), 50.0 * 0.1 * rayleigh_time_s(steel, 0.005));
+}
+
 TEST(SimulationCreate, RefusesImpossibleValuesWithAClearMessage) {
   SimulationSettings s;
   s.materials = {test_material()};

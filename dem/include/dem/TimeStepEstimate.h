@@ -10,6 +10,10 @@ namespace plowshare::dem {
 double rayleigh_time_s(const Material& m, double radius_m);
 // Duration of an undamped Hertz impact of two equal spheres at relative speed v.
 double hertz_contact_time_s(const Material& m, double radius_m, double impact_speed_m_s);
+// Duration of an undamped Hertz impact of a sphere on a fixed wall of another material
+// (R* = R, m* = m, E* from both materials).
+double hertz_wall_contact_time_s(const Material& particle, const Material& wall, double radius_m,
+                                 double impact_speed_m_s);
 
 struct TimeStepAdvice {
   double rayleigh_time_s = 0.0;
