@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   std::string study_out;
   app.add_option("study", study_path, "study file (sweep.toml) to run");
   app.add_option("--out", study_out, "output folder of the study (overrides [study] output_folder)");
+  bool study_rerun = false;
+  app.add_flag("--rerun", study_rerun, "run every design again, ignoring finished runs in runs/");
 
   GeometryRequest geometry;
   bool list_parameters = false;
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
   if (!study_path.empty()) {
     StudyRunOptions options;
     options.output_override = study_out;
+    options.rerun = study_rerun;
     return run_study(study_path, options, std::cout, std::cerr);
   }
   std::cout << app.help();

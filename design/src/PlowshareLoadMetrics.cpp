@@ -97,6 +97,7 @@ PlowshareLoadSummary summarize_plowshare_loads(const std::vector<LoadSample>& ra
     std::size_t end = first;
     while (end < h.size() && turns_since_top(h[end].rod_angle_rad) < next_top + 1.0) ++end;
     if (end >= h.size() || first >= end) break;  // incomplete revolution at the end
+    if (settings.max_revolutions > 0 && index >= settings.max_revolutions) break;
     RevolutionMetrics r;
     r.index = index++;
     r.start_time_s = h[first].time_s;

@@ -100,7 +100,7 @@ std::vector<std::string> family_values(const Table& vary, std::string_view key,
 void read_material(const Table& t, PowderMaterial& m) {
   t.allow_only({"library", "name", "shape", "density_kg_m3", "youngs_modulus_pa", "poisson_ratio",
                 "restitution", "friction", "rolling_resistance", "wall_restitution",
-                "wall_friction", "wall_rolling_resistance"});
+                "wall_friction", "wall_rolling_resistance", "bulk_solid_fraction"});
   if (t.has("library")) {
     try {
       m = library_powder(t.string("library"));
@@ -145,6 +145,7 @@ void read_material(const Table& t, PowderMaterial& m) {
   m.wall_friction = within("wall_friction", m.wall_friction, 0.0, 10.0, false);
   m.wall_rolling_resistance =
       within("wall_rolling_resistance", m.wall_rolling_resistance, 0.0, 10.0, false);
+  m.bulk_solid_fraction = within("bulk_solid_fraction", m.bulk_solid_fraction, 0.05, 0.74, true);
 }
 
 }  // namespace
@@ -205,7 +206,7 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
 
   if (auto c = top.table("cell")) {
     c->allow_only({"drum_radius_m", "drum_length_m", "bulk_fill_fraction", "fill_mass_kg",
-                   "shaft_acceleration_rad_s2", "shaft_speed_rad_s"});
+                   "shaft_acceleration_rad_s2", "shaft_speed_rad_s", "wall_youngs_modulus_pa"});
     auto& cell = study.cell;
     cell.drum_radius_m = c->number_or("drum_radius_m", cell.drum_radius_m);
     cell.drum_length_m = c->number_or("drum_length_m", cell.drum_length_m);
@@ -220,6 +221,8 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     cell.shaft_speed_rad_s = c->number_or("shaft_speed_rad_s", cell.shaft_speed_rad_s);
     if (cell.shaft_acceleration_rad_s2 <= 0.0) c->fail("shaft_acceleration_rad_s2", "must be > 0");
     if (cell.shaft_speed_rad_s <= 0.0) c->fail("shaft_speed_rad_s", "must be > 0");
+    cell.wall_youngs_modulus_pa = c->number_or("wall_youngs_modulus_pa", cell.wall_youngs_modulus_pa);
+    if (cell.wall_youngs_modulus_pa <= 0.0) c->fail("wall_youngs_modulus_pa", "must be > 0");
   }
   if (auto f = top.table("fidelity")) {
     f->allow_only({"particle_radius_m", "duration_s", "revolutions_averaged", "output_interval_s",
@@ -239,15 +242,13 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     if (fid.snapshot_interval_s <= 0.0) f->fail("snapshot_interval_s", "must be > 0");
   }
   const double ramp_s = study.cell.shaft_speed_rad_s / study.cell.shaft_acceleration_rad_s2;
-  const double revolution_s = 2.0 * std::numbers::pi / study.cell.shaft_speed_rad_s;
-  const double needed = ramp_s + (study.fidelity.revolutions_averaged + 1) * revolution_s;
+  const double needed = minimum_cell_duration_s(study.cell, study.fidelity.revolutions_averaged);
   if (study.fidelity.duration_s < needed) {
     const toml::table* f = root["fidelity"].as_table();
     const Table ft(f ? *f : root, file, f ? "fidelity" : "");
-    ft.fail("duration_s", "too short: the ramp (" + std::to_string(ramp_s) + " s) and " +
+    ft.fail("duration_s", "too short: the ramp (" + std::to_string(ramp_s) + " s), the wait for the first rod-up and " +
                               std::to_string(study.fidelity.revolutions_averaged) +
-                              " whole revolutions after it need at least " +
-                              std::to_string(needed) + " s");
+                              " whole revolutions after it need at least " + std::to_string(needed) + " s");
   }
 
   std::set<std::string> names;

@@ -1,10 +1,15 @@
 #include "design/StudyRunner.h"
 
 #include <chrono>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "design/AtomicFile.h"
+#include "design/CellRunFiles.h"
 #include "design/MeshReport.h"
+#include "design/PlowshareCell.h"
+#include "design/PlowshareCellRun.h"
+#include "design/RankingTable.h"
 #include "design/StudyFile.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
@@ -17,6 +22,10 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 json material_json(const PowderMaterial& m) {
   return {{"name", m.name},
           {"shape", m.shape == GrainShape::sphere ? "sphere" : "corn_starch_clump"},
@@ -28,7 +37,8 @@ json material_json(const PowderMaterial& m) {
           {"rolling_resistance", m.rolling_resistance},
           {"wall_restitution", m.wall_restitution},
           {"wall_friction", m.wall_friction},
-          {"wall_rolling_resistance", m.wall_rolling_resistance}};
+          {"wall_rolling_resistance", m.wall_rolling_resistance},
+          {"bulk_solid_fraction", m.bulk_solid_fraction}};
 }
 
 json parameters_json(const geometry::PlowshareParameters& p) {
@@ -42,6 +52,51 @@ json parameters_json(const geometry::PlowshareParameters& p) {
   }
   return j;
 }
+
+json spread_json(const MetricSpread& s) {
+  return {{"mean", s.mean}, {"standard_deviation", s.standard_deviation}, {"min", s.min}, {"max", s.max}, {"count", s.count}};
+}
+
+json summary_json(const DesignResult& r) {
+  const auto& l = r.loads;
+  json j = {{"revolutions", l.revolutions.size()},
+            {"moment_max_nm", spread_json(l.moment_max_nm)},
+            {"lateral_force_max_n", spread_json(l.lateral_force_max_n)},
+            {"moment_at_bottom_nm", spread_json(l.moment_at_bottom_nm)},
+            {"lateral_force_at_bottom_n", spread_json(l.lateral_force_at_bottom_n)},
+            {"net_axial_force_at_bottom_n", spread_json(l.net_axial_force_at_bottom_n)},
+            {"force_per_moment_at_bottom_1_m", spread_json(l.force_per_moment_at_bottom_1_m)},
+            {"force_per_moment_of_maxima_1_m", spread_json(l.force_per_moment_of_maxima_1_m)},
+            {"moment_per_area_n_m", spread_json(l.moment_per_area_n_m)},
+            {"moment_per_width_n", spread_json(l.moment_per_width_n)},
+            {"peak_moment_nm", l.peak_moment_nm},
+            {"peak_lateral_force_n", l.peak_lateral_force_n}};
+  if (r.axial_displacement_per_pass_m) j["axial_displacement_per_pass_m"] = *r.axial_displacement_per_pass_m;
+  if (r.axial_dispersion_m2_s) j["axial_dispersion_m2_s"] = *r.axial_dispersion_m2_s;
+  return j;
+}
+
+std::string short_number(double v, const char* format = "%.3g") {
+  char b[32];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+// Moves a finished run's files from the in-flight folder into runs/.
+void move_into_place(const fs::path& from_dir, const fs::path& to_dir, const std::string& name) {
+  for (const char* ext : {".h5", ".xdmf", ".forcemap.xdmf"}) {
+    const fs::path from = from_dir / (name + ext);
+    if (fs::exists(from)) fs::rename(from, to_dir / (name + ext));
+  }
+}
+
+struct DesignStage {
+  std::string name;
+  geometry::TriangleMesh mesh;
+  MeshReport report;
+  json entry;
+  std::vector<std::pair<std::string, std::string>> shown_parameters;
+};
 
 }  // namespace
 
@@ -60,43 +115,51 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       << study.material.name << ", particle radius " << study.fidelity.particle_radius_m
       << " m -> " << dir.string() << '\n';
 
-  json designs = json::array();
+  // Stage 1: geometry.
+  std::vector<DesignStage> stages;
   try {
     for (const auto& d : study.designs) {
       const auto t0 = std::chrono::steady_clock::now();
-      geometry::TriangleMesh mesh;
+      DesignStage st;
+      st.name = d.name;
       std::vector<std::string> repairs;
       if (d.imported) {
         auto loaded = geometry::read_mesh(d.mesh_path);
-        mesh = std::move(loaded.mesh);
+        st.mesh = std::move(loaded.mesh);
         repairs = loaded.repairs;
       } else {
-        mesh = geometry::build_plowshare(d.parameters);
+        st.mesh = geometry::build_plowshare(d.parameters);
       }
-      const MeshReport report = make_mesh_report(d.name, mesh);
-      if (!report.checks.valid_solid()) {
+      st.report = make_mesh_report(d.name, st.mesh);
+      if (!st.report.checks.valid_solid()) {
         err << "design-study: " << d.origin << ": design " << d.name << " is not a valid solid: "
-            << report.checks.problems.front() << '\n';
+            << st.report.checks.problems.front() << '\n';
         return 2;
       }
-      geometry::write_mesh(mesh, dir / "designs" / (d.name + ".stl"));
-      geometry::write_mesh(mesh, dir / "designs" / (d.name + ".ply"));
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      out << "  design " << d.name << ": working area " << report.metrics.working_area_m2
-          << " m2, axial width " << report.metrics.axial_width_m << " m, "
-          << report.metrics.face_count << " faces (" << seconds << " s)\n";
-      json entry = {{"name", d.name},
-                    {"origin", d.origin},
-                    {"source", d.imported ? d.mesh_path.string() : "preset " + d.preset},
-                    {"overrides", d.overrides},
-                    {"mesh_stl", "designs/" + d.name + ".stl"},
-                    {"mesh_ply", "designs/" + d.name + ".ply"},
-                    {"geometry", json::parse(mesh_report_json(report))},
-                    {"repairs", repairs},
-                    {"simulation", "not run"}};
-      if (!d.imported) entry["parameters"] = parameters_json(d.parameters);
-      designs.push_back(entry);
+      geometry::write_mesh(st.mesh, dir / "designs" / (d.name + ".stl"));
+      geometry::write_mesh(st.mesh, dir / "designs" / (d.name + ".ply"));
+      out << "  design " << d.name << ": working area " << st.report.metrics.working_area_m2
+          << " m2, axial width " << st.report.metrics.axial_width_m << " m, "
+          << st.report.metrics.face_count << " faces (" << short_number(seconds_since(t0)) << " s)\n";
+      st.entry = {{"name", d.name},
+                  {"origin", d.origin},
+                  {"source", d.imported ? d.mesh_path.string() : "preset " + d.preset},
+                  {"overrides", d.overrides},
+                  {"mesh_stl", "designs/" + d.name + ".stl"},
+                  {"mesh_ply", "designs/" + d.name + ".ply"},
+                  {"geometry", json::parse(mesh_report_json(st.report))},
+                  {"repairs", repairs}};
+      if (d.imported) {
+        st.shown_parameters.push_back({"source", d.mesh_path.filename().string()});
+      } else {
+        st.entry["parameters"] = parameters_json(d.parameters);
+        st.shown_parameters.push_back({"preset", d.preset});
+        for (const auto& o : d.overrides) {
+          const auto eq = o.find('=');
+          st.shown_parameters.push_back({o.substr(0, eq), eq == std::string::npos ? "" : o.substr(eq + 1)});
+        }
+      }
+      stages.push_back(std::move(st));
     }
   } catch (const geometry::GeometryError& e) {
     err << "design-study: " << e.what() << '\n';
@@ -107,9 +170,7 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   for (const auto& o : study.objectives) {
     objectives.push_back({{"metric", o.metric}, {"goal", o.goal == Goal::maximize ? "maximize" : "minimize"}});
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  const json resolved = {
+  json resolved = {
       {"software", {{"name", "plowshare"}, {"version", PLOWSHARE_VERSION_TEXT}}},
       {"study_file", study.path.string()},
       {"name", study.name},
@@ -121,7 +182,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         {"bulk_fill_fraction", study.cell.bulk_fill_fraction},
         {"fill_mass_kg", study.cell.fill_mass_kg},
         {"shaft_acceleration_rad_s2", study.cell.shaft_acceleration_rad_s2},
-        {"shaft_speed_rad_s", study.cell.shaft_speed_rad_s}}},
+        {"shaft_speed_rad_s", study.cell.shaft_speed_rad_s},
+        {"wall_youngs_modulus_pa", study.cell.wall_youngs_modulus_pa}}},
       {"fidelity",
        {{"particle_radius_m", study.fidelity.particle_radius_m},
         {"duration_s", study.fidelity.duration_s},
@@ -130,20 +192,167 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         {"snapshot_interval_s", study.fidelity.snapshot_interval_s}}},
       {"ranking", {{"objectives", objectives}, {"sort_by", study.sort_by}}},
       {"promotion", {{"count", study.promotion.count}, {"criterion", study.promotion.criterion}}},
-      {"designs", designs},
-      {"stages",
-       {{"geometry", "done"},
-        {"simulation",
-         "not available: the engine cannot load the plowshare mesh as a moving wall yet"},
-        {"ranking", "not run"},
-        {"full_mixer", "not run"}}},
-      {"timings_s", {{"total", seconds}}},
   };
-  write_text_atomically(dir / "study.json", resolved.dump(2) + "\n");
-  out << "wrote " << (dir / "designs").string() << "/ and " << (dir / "study.json").string() << '\n';
-  out << "simulation stage: not available in this build (the engine has no moving mesh walls "
-         "yet); no metrics or ranking were produced\n";
-  return 4;
+  auto write_study_json = [&](json designs, json stages_json) {
+    resolved["designs"] = std::move(designs);
+    resolved["stages"] = std::move(stages_json);
+    resolved["timings_s"]["total"] = seconds_since(started);
+    write_text_atomically(dir / "study.json", resolved.dump(2) + "\n");
+  };
+
+  const PlowshareCellInput input{study.cell, study.fidelity, study.material, study.threads};
+  if (study.material.shape != GrainShape::sphere) {
+    json designs = json::array();
+    for (auto& st : stages) {
+      st.entry["simulation"] = "not run";
+      designs.push_back(st.entry);
+    }
+    const std::string why = "not available: the engine does not run clumped grains (" + study.material.name +
+                            ") in the plowshare cell yet";
+    write_study_json(designs, {{"geometry", "done"}, {"simulation", why}, {"ranking", "not run"}, {"full_mixer", "not run"}});
+    out << "wrote " << (dir / "designs").string() << "/ and " << (dir / "study.json").string() << '\n';
+    out << "simulation stage: " << why << "; no metrics or ranking were produced\n";
+    return 4;
+  }
+
+  // Stage 2: one cell run per design, reused when its inputs are unchanged.
+  const fs::path runs = dir / "runs";
+  const fs::path inflight = runs / ".inflight";
+  fs::create_directories(runs);
+  fs::remove_all(inflight);  // a run interrupted earlier is done again from its start
+  std::vector<DesignResult> results;
+  json designs = json::array();
+  json run_timings = json::object();
+  for (auto& st : stages) {
+    const std::string hash = cell_input_hash(st.mesh, input);
+    const fs::path record_path = runs / (st.name + ".json");
+    std::optional<CellRunRecord> record;
+    if (!options.rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
+    const bool reused = record.has_value();
+    PlowshareCell cell;
+    try {
+      cell = build_plowshare_cell(st.mesh, input);
+    } catch (const std::invalid_argument& e) {
+      err << "design-study: " << study.path.string() << ": design " << st.name << ": " << e.what() << '\n';
+      return 2;
+    }
+    LoadMetricSettings ms;
+    ms.ramp_end_time_s = cell.ramp_end_time_s;
+    ms.working_area_m2 = st.report.metrics.working_area_m2;
+    ms.axial_width_m = st.report.metrics.axial_width_m;
+    ms.max_revolutions = study.fidelity.revolutions_averaged;
+    if (reused) {
+      out << "  run " << st.name << ": reused (inputs unchanged, " << hash << ")\n";
+    } else {
+      out << "  run " << st.name << ": " << cell.settings.particles.size() << " particles ("
+          << short_number(cell.fill_mass_kg) << " kg), until t = " << study.fidelity.duration_s << " s\n";
+      fs::create_directories(inflight);
+      CellRunSettings rs;
+      rs.end_time_s = study.fidelity.duration_s;
+      rs.output_interval_s = study.fidelity.output_interval_s;
+      rs.snapshot_interval_s = study.fidelity.snapshot_interval_s;
+      rs.h5_path = inflight / (st.name + ".h5");
+      rs.progress_every_wall_s = options.progress_every_wall_s;
+      const std::string name = st.name;
+      rs.progress = [&out, name](const CellProgress& p) {
+        out << "    " << name << ": t " << short_number(p.simulated_time_s, "%.2f") << " / "
+            << short_number(p.end_time_s, "%.2f") << " s, " << short_number(p.particle_steps_per_s)
+            << " particle-steps/s, " << short_number(p.seconds_left, "%.0f") << " s left\n"
+            << std::flush;
+      };
+      try {
+        record = run_plowshare_cell(cell, rs);
+        const PlowshareLoadSummary summary = summarize_plowshare_loads(record->history, ms);
+        append_run_results(rs.h5_path, cell, *record, summary);
+        move_into_place(inflight, runs, st.name);
+        write_run_record(record_path, hash, *record);
+      } catch (const std::exception& e) {
+        err << "design-study: design " << st.name << ": the run failed: " << e.what() << '\n';
+        return 1;
+      }
+      for (const auto& w : record->warnings) out << "    warning: " << w << '\n';
+    }
+    DesignResult r;
+    r.name = st.name;
+    r.parameters = st.shown_parameters;
+    r.working_area_m2 = ms.working_area_m2;
+    r.axial_width_m = ms.axial_width_m;
+    r.loads = summarize_plowshare_loads(record->history, ms);
+    if (!record->passes.empty()) {
+      const std::size_t n = std::min<std::size_t>(record->passes.size(), std::size_t(study.fidelity.revolutions_averaged));
+      double sum = 0.0;
+      for (std::size_t k = 0; k < n; ++k) sum += record->passes[k].mean_abs_axial_displacement_m;
+      r.axial_displacement_per_pass_m = sum / double(n);
+    }
+    if (record->dispersion) r.axial_dispersion_m2_s = record->dispersion->coefficient_m2_s;
+    out << "  run " << st.name << ": " << r.loads.revolutions.size() << " revolutions, moment max "
+        << short_number(r.loads.moment_max_nm.mean) << " N m, lateral force at bottom "
+        << short_number(r.loads.lateral_force_at_bottom_n.mean) << " N ("
+        << short_number(record->wall_s, "%.0f") << " s, " << short_number(record->particle_steps_per_s)
+        << " particle-steps/s)\n";
+    json patches = json::array();
+    for (const auto& p : record->patch_forces) {
+      patches.push_back({{"patch", p.patch},
+                         {"mean_force_n", {p.mean_force_n.x, p.mean_force_n.y, p.mean_force_n.z}},
+                         {"mean_force_magnitude_n", norm(p.mean_force_n)}});
+    }
+    st.entry["simulation"] = {{"run_h5", "runs/" + st.name + ".h5"},
+                              {"run_record", "runs/" + st.name + ".json"},
+                              {"force_map_xdmf", "runs/" + st.name + ".forcemap.xdmf"},
+                              {"input_hash", hash},
+                              {"reused", reused},
+                              {"particles", record->particles},
+                              {"fill_mass_kg", cell.fill_mass_kg},
+                              {"time_step_s", record->time_step_s},
+                              {"steps", record->steps},
+                              {"wall_s", record->wall_s},
+                              {"particle_steps_per_s", record->particle_steps_per_s},
+                              {"wing_basis", cell.wings.basis},
+                              {"patch_forces", patches},
+                              {"metrics", summary_json(r)}};
+    if (!record->dispersion) st.entry["simulation"]["dispersion_note"] = record->dispersion_note;
+    run_timings[st.name] = record->wall_s;
+    designs.push_back(st.entry);
+    results.push_back(std::move(r));
+  }
+
+  // Stage 3: ranking and promotion.
+  std::vector<RankedDesign> ranked;
+  try {
+    ranked = rank_designs(results, study.objectives, study.sort_by, study.promotion.count, study.promotion.criterion);
+  } catch (const std::invalid_argument& e) {
+    err << "design-study: " << study.path.string() << ": ranking: " << e.what() << '\n';
+    return 1;
+  }
+  write_text_atomically(dir / "ranking.csv", ranking_csv(results, ranked));
+  write_text_atomically(dir / "ranking.md", ranking_markdown(results, ranked, study.objectives, "Study " + study.name));
+  json promoted = json::array();
+  for (const auto& rd : ranked) {
+    if (rd.promoted) promoted.push_back(results[rd.result].name);
+  }
+  for (auto& d : designs) {
+    for (const auto& rd : ranked) {
+      if (results[rd.result].name == d["name"].get<std::string>()) {
+        d["pareto_rank"] = rd.pareto_rank;
+        d["promoted"] = rd.promoted;
+      }
+    }
+  }
+  resolved["timings_s"]["runs"] = run_timings;
+  write_study_json(designs, {{"geometry", "done"},
+                             {"simulation", "done"},
+                             {"ranking", "done"},
+                             {"full_mixer",
+                              {{"status", "pending: the full-mixer scenario is not built yet; nothing was run"},
+                               {"promoted", promoted}}}});
+  out << "ranking (" << study.sort_by << "):\n";
+  for (const auto& rd : ranked) {
+    const auto& r = results[rd.result];
+    out << "  " << rd.pareto_rank << "  " << r.name << (rd.promoted ? "  (promoted)" : "") << '\n';
+  }
+  out << "wrote " << (dir / "ranking.md").string() << ", ranking.csv, study.json, designs/, runs/\n";
+  out << "full-mixer runs for the promoted designs: pending (that stage does not exist yet)\n";
+  return 0;
 }
 
 }  // namespace plowshare::design

@@ -1,6 +1,8 @@
-// The study command end to end, on the stages that exist: every design built, checked and
-// written, study.json written atomically, and the simulation stage reported as not run.
+// The study command end to end: every design built, checked and written, study.json written
+// atomically; a tiny sphere study simulated, ranked, reused when unchanged and resumed after an
+// interruption; a clump material stopped before the simulations, and saying so.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +15,135 @@
 
 using namespace plowshare::design;
 namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+bool h5_has(const fs::path& file, const char* path) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return false;
+  const bool found = H5Lexists(f, path, H5P_DEFAULT) > 0;
+  H5Fclose(f);
+  return found;
+}
+
+// Two presets in the paper's drum with 20 mm grains (about 420) and a 0.1 s ramp: one
+// revolution after the ramp in about a second of compute.
+constexpr const char* kTinyStudy = R"(
+[study]
+name = "tiny-run"
+output_folder = "results"
+threads = 1
+[material]
+library = "baking_soda"
+[cell]
+shaft_acceleration_rad_s2 = 188.5
+[fidelity]
+particle_radius_m = 0.02
+duration_s = 0.65
+revolutions_averaged = 1
+output_interval_s = 0.002
+snapshot_interval_s = 0.02
+[[design]]
+preset = "original"
+[[design]]
+preset = "variant2"
+)";
+
+}  // namespace
+
+TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
+  const fs::path dir = fs::temp_directory_path() / "plowshare-study-run";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.toml") << kTinyStudy;
+  const fs::path results = dir / "results";
+  std::ostringstream out, err;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, out, err), 0) << err.str() << out.str();
+  for (const char* name : {"original", "variant2"}) {
+    const fs::path h5 = results / "runs" / (std::string(name) + ".h5");
+    EXPECT_TRUE(fs::exists(results / "runs" / (std::string(name) + ".json"))) << name;
+    EXPECT_TRUE(fs::exists(results / "runs" / (std::string(name) + ".xdmf"))) << name;
+    EXPECT_TRUE(fs::exists(results / "runs" / (std::string(name) + ".forcemap.xdmf"))) << name;
+    EXPECT_TRUE(h5_has(h5, "/metrics")) << name;
+    EXPECT_TRUE(h5_has(h5, "/metrics/load_history")) << name;
+    EXPECT_TRUE(h5_has(h5, "/force_map/mean_force_n")) << name;
+  }
+  EXPECT_TRUE(fs::is_empty(results / "runs" / ".inflight"));
+
+  auto study_json = [&] {
+    std::ifstream in(results / "study.json");
+    return nlohmann::json::parse(in);
+  };
+  const auto j = study_json();
+  EXPECT_EQ(j["stages"]["simulation"], "done");
+  EXPECT_EQ(j["stages"]["full_mixer"]["promoted"].size(), 1u);
+  EXPECT_NE(j["stages"]["full_mixer"]["status"].get<std::string>().find("pending"), std::string::npos);
+  for (const auto& d : j["designs"]) {
+    const auto& m = d["simulation"]["metrics"];
+    EXPECT_EQ(m["revolutions"], 1) << d["name"];
+    // The blade ploughs through ~120 kg/m of powder: a moment of tens of N m, pushing powder
+    // outward (a positive sideways force) while the net axial force nearly cancels.
+    const double moment = m["moment_max_nm"]["mean"].get<double>();
+    const double lateral = m["lateral_force_at_bottom_n"]["mean"].get<double>();
+    EXPECT_GT(moment, 1.0) << d["name"];
+    EXPECT_LT(moment, 1000.0) << d["name"];
+    EXPECT_GT(lateral, 0.0) << d["name"];
+    EXPECT_LT(std::abs(m["net_axial_force_at_bottom_n"]["mean"].get<double>()), lateral) << d["name"];
+    EXPECT_FALSE(d["simulation"]["reused"].get<bool>());
+    EXPECT_GE(d["pareto_rank"].get<int>(), 1);
+  }
+  const std::string ranking = read_file(results / "ranking.csv");
+  EXPECT_EQ(count_of(ranking, "\n"), 3u) << ranking;  // header and two designs
+
+  // Unchanged inputs, other thread count: both runs reused, the same table.
+  std::ofstream(dir / "study.toml") << replaced(kTinyStudy, "threads = 1", "threads = 2");
+  std::ostringstream again;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, again, err), 0) << err.str();
+  EXPECT_EQ(count_of(again.str(), ": reused (inputs unchanged"), 2u) << again.str();
+  EXPECT_EQ(read_file(results / "ranking.csv"), ranking);
+  EXPECT_TRUE(study_json()["designs"][0]["simulation"]["reused"].get<bool>());
+
+  // A run killed after its files moved but before its record was written, and a stray
+  // in-flight file: only that design runs again, and the in-flight folder is cleared.
+  fs::remove(results / "runs" / "variant2.json");
+  std::ofstream(results / "runs" / ".inflight" / "original.h5") << "half a file";
+  std::ostringstream resumed;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, resumed, err), 0) << err.str();
+  EXPECT_EQ(count_of(resumed.str(), ": reused (inputs unchanged"), 1u) << resumed.str();
+  EXPECT_NE(resumed.str().find("run variant2: "), std::string::npos);
+  EXPECT_TRUE(fs::is_empty(results / "runs" / ".inflight"));
+  // Same input, one thread as the first time: the engine is deterministic, so is the table.
+  std::ofstream(dir / "study.toml") << kTinyStudy;
+  StudyRunOptions rerun;
+  rerun.rerun = true;
+  std::ostringstream forced;
+  ASSERT_EQ(run_study(dir / "study.toml", rerun, forced, err), 0) << err.str();
+  EXPECT_EQ(count_of(forced.str(), ": reused"), 0u) << forced.str();
+  EXPECT_EQ(read_file(results / "ranking.csv"), ranking);
+
+  // A changed fidelity changes the hash: nothing is reused.
+  std::ofstream(dir / "study.toml") << replaced(kTinyStudy, "output_interval_s = 0.002", "output_interval_s = 0.004");
+  std::ostringstream rehashed;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, rehashed, err), 0) << err.str();
+  EXPECT_EQ(count_of(rehashed.str(), ": reused"), 0u) << rehashed.str();
+}
 
 TEST(StudyRunner, WritesEveryDesignAndTheResolvedStudy) {
   const fs::path dir = fs::temp_directory_path() / "plowshare-study-runner";
@@ -38,7 +169,7 @@ vary = { tilt_deg = [25, 35] }
 )";
   std::ostringstream out, err;
   const int code = run_study(dir / "study.toml", {}, out, err);
-  EXPECT_EQ(code, 4) << err.str();  // stopped before the simulations, and says so
+  EXPECT_EQ(code, 4) << err.str();  // corn starch is a clump: stopped before the simulations
   EXPECT_NE(out.str().find("simulation stage: not available"), std::string::npos);
   for (const char* name : {"variant2", "paddle", "v1_tilt_deg_25", "v1_tilt_deg_35"}) {
     EXPECT_TRUE(fs::exists(dir / "results" / "designs" / (std::string(name) + ".stl"))) << name;

@@ -69,6 +69,7 @@ struct LoadMetricSettings {
   double working_area_m2 = 0.0;      // for moment per area
   double axial_width_m = 0.0;        // for moment per width
   double smoothing_window_s = 0.0;   // centred moving average before any maximum (0: raw)
+  int max_revolutions = 0;           // the first this many complete revolutions (0: all)
 };
 
 // Throws std::invalid_argument for unsorted times or non-positive area/width. Revolutions

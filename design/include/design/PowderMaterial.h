@@ -21,6 +21,10 @@ struct PowderMaterial {
   // The paper gives no particle-steel rolling resistance; the library uses the
   // particle-particle value (as the LIGGGHTS peer decks do) and says so.
   double wall_rolling_resistance = 0.0;
+  // Solid fraction of the poured, uncompacted powder: turns a bulk fill fraction into a
+  // particle volume. Baking soda: a poured bed of the calibrated spheres in our engine; corn
+  // starch: the paper's 34 % for uncompressed corn starch.
+  double bulk_solid_fraction = 0.55;
 };
 
 // baking_soda and corn_starch, Tables A.6 and A.7.

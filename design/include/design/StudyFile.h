@@ -36,7 +36,14 @@ struct CellSettings {
   double fill_mass_kg = 0.0;         // > 0 replaces the fill fraction
   double shaft_acceleration_rad_s2 = 9.4248;
   double shaft_speed_rad_s = 18.8496;
+  // The paper gives no steel properties; a real steel. With powders this soft the contact
+  // stiffness is the powder's either way (E* = E_p / (1 - nu^2) against a rigid wall).
+  double wall_youngs_modulus_pa = 200e9;
 };
+
+// The shortest cell run that holds `revolutions` whole revolutions after the ramp (rod-up to
+// rod-up; the rod starts along +x and is up at 1.5 pi), plus 2% of a revolution.
+double minimum_cell_duration_s(const CellSettings& cell, int revolutions);
 
 struct FidelitySettings {
   double particle_radius_m = 0.005;

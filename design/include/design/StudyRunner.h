@@ -1,8 +1,10 @@
 #pragma once
-// `design-study sweep.toml`: the whole study, stage by stage. Today it runs the stages that
-// exist (read and validate the study, build and check every design, write its STL and PLY,
-// write study.json) and reports the simulation stage as not available, without inventing
-// results.
+// `design-study sweep.toml`: the whole study, stage by stage: read and validate the study,
+// build and check every design (designs/<name>.stl and .ply), run each in the single-plowshare
+// cell (runs/<name>.h5, .json), rank them (ranking.md, ranking.csv), list the promoted
+// winners (the full-mixer stage is reported as pending until it exists) and write study.json.
+// A finished run whose inputs are unchanged is reused; a run interrupted in flight is done
+// again from its start, and nothing written before it is lost.
 #include <filesystem>
 #include <ostream>
 
@@ -10,10 +12,12 @@ namespace plowshare::design {
 
 struct StudyRunOptions {
   std::filesystem::path output_override;  // --out DIR
+  bool rerun = false;                     // --rerun: ignore finished runs
+  double progress_every_wall_s = 10.0;
 };
 
-// Exit codes: 0 complete, 2 invalid study or design, 4 stopped before the simulations because
-// the engine cannot run them yet.
+// Exit codes: 0 complete, 1 a run failed, 2 invalid study or design, 4 stopped before the
+// simulations because the engine cannot run this material yet (clumped grains).
 int run_study(const std::filesystem::path& study_path, const StudyRunOptions& options,
               std::ostream& out, std::ostream& err);
 

@@ -1,0 +1,35 @@
+#pragma once
+// What a finished cell run leaves in runs/: <name>.h5 (the engine's time series and snapshots,
+// plus /metrics and /force_map added here), <name>.forcemap.xdmf (the blade coloured by its
+// mean particle force, for ParaView) and <name>.json, the run record that makes a re-run of the
+// study reuse the run. The record is written last and atomically, so it exists only for a
+// complete run; it carries the hash of every input that can change the run's result.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "design/PlowshareCell.h"
+#include "design/PlowshareCellRun.h"
+#include "design/PlowshareLoadMetrics.h"
+#include "geometry/TriangleMesh.h"
+
+namespace plowshare::design {
+
+// 16 hex digits (FNV-1a, 64 bit) over the mesh (vertices, triangles, labels), the material,
+// the cell, the fidelity and the engine version. Threads are left out: they change the
+// summation order, not the physics.
+std::string cell_input_hash(const geometry::TriangleMesh& blade, const PlowshareCellInput& input);
+
+void write_run_record(const std::filesystem::path& path, const std::string& input_hash,
+                      const CellRunRecord& record);
+// The record when the file exists, parses and carries this hash; nothing otherwise.
+std::optional<CellRunRecord> read_run_record(const std::filesystem::path& path,
+                                             const std::string& input_hash);
+
+// Appends /metrics (load history, per-revolution metrics, passes) and /force_map (rest-frame
+// blade mesh with the mean force per triangle) to the run's HDF5 file and writes the force
+// map's XDMF beside it. Throws std::runtime_error naming the file.
+void append_run_results(const std::filesystem::path& h5_path, const PlowshareCell& cell,
+                        const CellRunRecord& record, const PlowshareLoadSummary& summary);
+
+}  // namespace plowshare::design

@@ -1,0 +1,63 @@
+#pragma once
+// Runs one design in the single-plowshare cell and records what the metrics need: the load
+// history (interval means over every step of an output interval, so that maxima are not
+// maxima of single-step noise), the axial positions of the particles at every rod-up instant
+// with the particles the blade touched in between, axial snapshots for the dispersion fit, and
+// the force map over the evaluated window (after the ramp).
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "design/LateralTransport.h"
+#include "design/PlowshareCell.h"
+#include "design/PlowshareLoadMetrics.h"
+#include "dem/Vec3.h"
+
+namespace plowshare::design {
+
+struct CellProgress {
+  double simulated_time_s = 0.0;
+  double end_time_s = 0.0;
+  double particle_steps_per_s = 0.0;
+  double seconds_left = 0.0;
+  std::size_t particles = 0;
+};
+
+struct CellRunSettings {
+  double end_time_s = 0.0;
+  double output_interval_s = 0.001;
+  double snapshot_interval_s = 0.05;
+  std::filesystem::path h5_path;  // empty: no file
+  std::function<void(const CellProgress&)> progress;
+  double progress_every_wall_s = 10.0;
+};
+
+struct PatchForce {
+  std::string patch;
+  dem::Vec3 mean_force_n;  // particles on the patch, mean over the evaluated window
+};
+
+struct CellRunRecord {
+  std::vector<LoadSample> history;
+  std::vector<PassDisplacement> passes;
+  std::optional<DispersionFit> dispersion;
+  std::string dispersion_note;  // why there is none
+  // Mean particle force per triangle over the evaluated window (rest frame of the blade).
+  std::vector<dem::Vec3> mean_triangle_force_n;
+  std::vector<PatchForce> patch_forces;
+  std::size_t particles = 0;
+  std::uint64_t steps = 0;
+  double time_step_s = 0.0;
+  double wall_s = 0.0;
+  double particle_steps_per_s = 0.0;
+  std::vector<std::string> warnings;
+};
+
+// Throws std::runtime_error when the engine refuses the cell or the run produces a
+// non-finite load (with the simulated time).
+CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSettings& settings);
+
+}  // namespace plowshare::design

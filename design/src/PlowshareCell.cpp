@@ -1,0 +1,192 @@
+#include "design/PlowshareCell.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <stdexcept>
+
+#include "dem/HcpLatticeSampler.h"
+#include "dem/MeshWall.h"
+
+namespace plowshare::design {
+namespace {
+
+using dem::Vec3;
+
+constexpr double kSteelDensity_kg_m3 = 7800.0;
+constexpr double kSteelPoisson = 0.3;
+// Lattice spacing over the diameter: a small gap so that the fill starts without contacts.
+constexpr double kLatticeGap = 1.02;
+// Initial speeds are jittered by this much so that the lattice does not fall as a crystal.
+constexpr double kJitter_m_s = 0.05;
+
+double rod_up_angle_rad() { return 1.5 * std::numbers::pi; }
+
+dem::MeshWallSettings blade_wall(const geometry::TriangleMesh& blade, unsigned material) {
+  dem::MeshWallSettings m;
+  m.name = "plowshare";
+  m.material = material;
+  m.vertices_m.reserve(blade.vertices.size());
+  for (const auto& v : blade.vertices) m.vertices_m.push_back(Vec3{v.x, v.y, v.z});
+  m.triangles = blade.triangles;
+  m.face_patch = blade.face_patch;
+  m.patch_names = blade.patch_names;
+  return m;
+}
+
+}  // namespace
+
+WingTriangles wing_triangles(const geometry::TriangleMesh& blade) {
+  WingTriangles w;
+  if (blade.is_labelled()) {
+    w.basis = "patch labels";
+    for (std::uint32_t f = 0; f < blade.triangles.size(); ++f) {
+      const std::string& p = blade.patch_of(f);
+      if (p == "left_face" || p == "lobe_left") w.left.push_back(f);
+      if (p == "right_face" || p == "lobe_right") w.right.push_back(f);
+    }
+    if (!w.left.empty() && !w.right.empty()) return w;
+    w.left.clear();
+    w.right.clear();
+  }
+  w.basis = "axial side of the centroid";
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& v : blade.vertices) {
+    lo = std::min(lo, v.y);
+    hi = std::max(hi, v.y);
+  }
+  const double centre = 0.5 * (lo + hi);
+  for (std::uint32_t f = 0; f < blade.triangles.size(); ++f) {
+    const auto& t = blade.triangles[f];
+    const double y = (blade.vertices[t[0]].y + blade.vertices[t[1]].y + blade.vertices[t[2]].y) / 3.0;
+    (y < centre ? w.left : w.right).push_back(f);
+  }
+  return w;
+}
+
+double minimum_cell_duration_s(const CellSettings& cell, int revolutions) {
+  const double ramp = cell.shaft_speed_rad_s / cell.shaft_acceleration_rad_s2;
+  const double ramp_angle = 0.5 * cell.shaft_speed_rad_s * ramp;
+  const double two_pi = 2.0 * std::numbers::pi;
+  // First rod-up instant at or after the end of the ramp.
+  const double first_top = rod_up_angle_rad() + two_pi * std::ceil((ramp_angle - rod_up_angle_rad()) / two_pi - 1e-9);
+  const double period = two_pi / cell.shaft_speed_rad_s;
+  return ramp + (first_top - ramp_angle) / cell.shaft_speed_rad_s + (revolutions + 0.02) * period;
+}
+
+PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const PlowshareCellInput& in) {
+  const CellSettings& cell = in.cell;
+  const PowderMaterial& pm = in.material;
+  const double r = in.fidelity.particle_radius_m;
+  if (pm.shape != GrainShape::sphere) {
+    throw std::invalid_argument("material.shape: the engine does not run clumped grains (" + pm.name +
+                                ") in the plowshare cell yet; use a sphere material");
+  }
+  PlowshareCell out;
+  dem::SimulationSettings& s = out.settings;
+  s.materials.push_back({pm.name, pm.youngs_modulus_pa, pm.poisson_ratio, pm.density_kg_m3,
+                         pm.restitution, pm.friction, pm.rolling_resistance});
+  s.materials.push_back({"steel", cell.wall_youngs_modulus_pa, kSteelPoisson, kSteelDensity_kg_m3,
+                         pm.wall_restitution, pm.wall_friction, pm.wall_rolling_resistance});
+  s.wall_pairs.push_back({0, 1, pm.wall_restitution, pm.wall_friction, pm.wall_rolling_resistance});
+  s.gravity_m_s2 = {0.0, 0.0, -9.81};
+  s.threads = in.threads;
+  const double tip_speed = cell.shaft_speed_rad_s * cell.drum_radius_m;
+  const double fall_speed = std::sqrt(2.0 * 9.81 * 2.0 * cell.drum_radius_m);
+  s.max_impact_speed_m_s = std::max(tip_speed, fall_speed);
+
+  // The drum, centred on the blade's axial middle.
+  double y_lo = INFINITY, y_hi = -INFINITY, radial_max = 0.0;
+  for (const auto& v : blade.vertices) {
+    y_lo = std::min(y_lo, v.y);
+    y_hi = std::max(y_hi, v.y);
+    radial_max = std::max(radial_max, std::hypot(v.x, v.z));
+  }
+  if (blade.vertices.empty()) throw std::invalid_argument("design: the mesh is empty");
+  const double y_mid = 0.5 * (y_lo + y_hi);
+  if (radial_max >= cell.drum_radius_m) {
+    throw std::invalid_argument("cell.drum_radius_m: the blade reaches " + std::to_string(radial_max) +
+                                " m from the shaft, beyond the drum radius");
+  }
+  if (y_hi - y_lo >= cell.drum_length_m) {
+    throw std::invalid_argument("cell.drum_length_m: the blade is " + std::to_string(y_hi - y_lo) +
+                                " m wide, wider than the drum");
+  }
+  dem::WallSettings drum;
+  drum.name = "drum";
+  drum.shape = dem::WallShape::cylinder;
+  drum.material = 1;
+  drum.axis_start_m = {0.0, y_mid - 0.5 * cell.drum_length_m, 0.0};
+  drum.axis_direction = {0.0, 1.0, 0.0};
+  drum.radius_m = cell.drum_radius_m;
+  drum.length_m = cell.drum_length_m;
+  s.walls.push_back(drum);
+
+  dem::MeshWallSettings wall = blade_wall(blade, 1);
+  dem::RotationProfile shaft;
+  shaft.origin_m = {0.0, 0.0, 0.0};
+  shaft.axis = out.shaft_axis;
+  shaft.final_omega_rad_s = cell.shaft_speed_rad_s;
+  shaft.ramp_time_s = cell.shaft_speed_rad_s / cell.shaft_acceleration_rad_s2;
+  wall.rotation = shaft;
+  if (auto e = wall.validate()) throw std::invalid_argument("design: " + *e);
+  out.wings = wing_triangles(blade);
+  out.ramp_end_time_s = shaft.ramp_time_s;
+  out.revolution_period_s = 2.0 * std::numbers::pi / cell.shaft_speed_rad_s;
+
+  // How much powder.
+  const double drum_volume = std::numbers::pi * cell.drum_radius_m * cell.drum_radius_m * cell.drum_length_m;
+  const double grain_volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double solid_volume = cell.fill_mass_kg > 0.0 ? cell.fill_mass_kg / pm.density_kg_m3
+                                                      : cell.bulk_fill_fraction * drum_volume * pm.bulk_solid_fraction;
+  const auto wanted = std::size_t(std::llround(solid_volume / grain_volume));
+  if (wanted < 10) {
+    throw std::invalid_argument("cell.bulk_fill_fraction: the fill holds only " + std::to_string(wanted) +
+                                " grains of radius " + std::to_string(r) + " m; raise the fill");
+  }
+
+  // Lattice sites inside the drum and clear of the blade at rest, highest first.
+  dem::Region region;
+  region.shape = dem::Region::Shape::cylinder;
+  region.axis_start_m = drum.axis_start_m;
+  region.axis_direction = drum.axis_direction;
+  region.radius_m = cell.drum_radius_m;
+  region.length_m = cell.drum_length_m;
+  const double spacing = 2.0 * r * kLatticeGap;
+  std::vector<Vec3> sites = dem::hcp_lattice(region, spacing, r * kLatticeGap);
+  auto geometry = dem::MeshWallGeometry::create(wall, 4.0 * r);
+  if (!geometry) throw std::invalid_argument("design: " + geometry.error());
+  std::vector<dem::MeshContactCandidate> found(8);
+  std::vector<std::uint32_t> scratch;
+  const double clearance = r * 1.5;
+  std::erase_if(sites, [&](const Vec3& p) {
+    return geometry.value().sphere_contacts(p, clearance, found, scratch) > 0;
+  });
+  out.lattice_sites = sites.size();
+  if (sites.size() < wanted) {
+    throw std::invalid_argument("cell.bulk_fill_fraction: " + std::to_string(wanted) + " grains of radius " +
+                                std::to_string(r) + " m do not fit in the drum's " +
+                                std::to_string(sites.size()) + " free lattice sites; lower the fill");
+  }
+  std::stable_sort(sites.begin(), sites.end(), [](const Vec3& a, const Vec3& b) { return a.z > b.z; });
+  sites.resize(wanted);
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> jitter(-kJitter_m_s, kJitter_m_s);
+  s.particles.reserve(wanted);
+  for (const Vec3& p : sites) {
+    dem::ParticleSpec spec;
+    spec.position_m = p;
+    spec.velocity_m_s = {jitter(rng), jitter(rng), jitter(rng)};
+    spec.radius_m = r;
+    spec.material = 0;
+    s.particles.push_back(spec);
+  }
+  s.meshes.push_back(std::move(wall));
+  out.plowshare_mesh = 0;
+  out.particle_volume_m3 = double(wanted) * grain_volume;
+  out.fill_mass_kg = out.particle_volume_m3 * pm.density_kg_m3;
+  return out;
+}
+
+}  // namespace plowshare::design

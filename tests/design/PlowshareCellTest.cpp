@@ -1,0 +1,162 @@
+// The single-plowshare cell as the engine gets it: how much powder, where it starts, which
+// triangles count for which wing, what is refused, and how long a run must be.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "design/PlowshareCell.h"
+#include "design/PowderMaterial.h"
+#include "dem/MeshWall.h"
+#include "geometry/PlowshareBuilder.h"
+#include "geometry/PlowshareParameters.h"
+
+namespace plowshare::design {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+geometry::TriangleMesh original_blade() {
+  return geometry::build_plowshare(geometry::preset_parameters("original"));
+}
+
+PlowshareCellInput coarse_input(double radius_m) {
+  PlowshareCellInput in;
+  in.material = library_powder("baking_soda");
+  in.fidelity.particle_radius_m = radius_m;
+  return in;
+}
+
+std::string refusal(const geometry::TriangleMesh& blade, const PlowshareCellInput& in) {
+  try {
+    build_plowshare_cell(blade, in);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PlowshareCell, FillIsTheBulkFillFractionAtThePowdersSolidFraction) {
+  const double r = 0.01;
+  const PlowshareCellInput in = coarse_input(r);
+  const PlowshareCell cell = build_plowshare_cell(original_blade(), in);
+  const double drum_m3 = kPi * 0.25 * 0.25 * 0.40;
+  const double grain_m3 = 4.0 / 3.0 * kPi * r * r * r;
+  const double expected = 0.33 * drum_m3 * 0.55 / grain_m3;  // about 1630 grains
+  EXPECT_NEAR(double(cell.settings.particles.size()), expected, 1.0);
+  EXPECT_NEAR(cell.fill_mass_kg, 0.33 * drum_m3 * 0.55 * 2200.0, 0.01 * cell.fill_mass_kg);
+  EXPECT_GT(cell.lattice_sites, cell.settings.particles.size());
+  EXPECT_NEAR(cell.ramp_end_time_s, 2.0, 1e-3);
+  EXPECT_NEAR(cell.revolution_period_s, 2.0 * kPi / 18.8496, 1e-9);
+
+  // The powder starts in the upper part of the drum, inside it and clear of the blade.
+  const auto& drum = cell.settings.walls.at(0);
+  auto blade = dem::MeshWallGeometry::create(cell.settings.meshes.at(cell.plowshare_mesh), 4.0 * r);
+  ASSERT_TRUE(blade);
+  std::vector<dem::MeshContactCandidate> found(8);
+  std::vector<std::uint32_t> scratch;
+  double mean_z = 0.0;
+  for (const auto& p : cell.settings.particles) {
+    const auto& c = p.position_m;
+    EXPECT_LE(std::hypot(c.x, c.z), drum.radius_m - r + 1e-12);
+    EXPECT_GE(c.y, drum.axis_start_m.y + r - 1e-12);
+    EXPECT_LE(c.y, drum.axis_start_m.y + drum.length_m - r + 1e-12);
+    EXPECT_EQ(blade.value().sphere_contacts(c, r, found, scratch), 0u);
+    mean_z += c.z / double(cell.settings.particles.size());
+  }
+  // A third of the drum's cross-section filled from the top: its centroid lies well above
+  // the axis (a full-width cap holding 1/3 of a circle has its centroid at 0.55 R).
+  EXPECT_GT(mean_z, 0.4 * drum.radius_m);
+  // The time step is the soft powder's, not the steel's.
+  EXPECT_GT(cell.settings.max_impact_speed_m_s, 4.7 - 1e-3);
+}
+
+TEST(PlowshareCell, FillMassReplacesTheFraction) {
+  PlowshareCellInput in = coarse_input(0.01);
+  in.cell.fill_mass_kg = 5.0;
+  const PlowshareCell cell = build_plowshare_cell(original_blade(), in);
+  const double grain_kg = 4.0 / 3.0 * kPi * 1e-6 * 2200.0;
+  EXPECT_NEAR(double(cell.settings.particles.size()), 5.0 / grain_kg, 1.0);
+  EXPECT_NEAR(cell.fill_mass_kg, 5.0, grain_kg);
+}
+
+TEST(PlowshareCell, WingsFollowThePatchLabelsOrTheAxialSide) {
+  const geometry::TriangleMesh blade = original_blade();
+  const WingTriangles labelled = wing_triangles(blade);
+  EXPECT_EQ(labelled.basis, "patch labels");
+  ASSERT_FALSE(labelled.left.empty());
+  ASSERT_FALSE(labelled.right.empty());
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& v : blade.vertices) {
+    lo = std::min(lo, v.y);
+    hi = std::max(hi, v.y);
+  }
+  const double centre = 0.5 * (lo + hi);
+  auto centroid_y = [&](std::uint32_t f) {
+    const auto& t = blade.triangles[f];
+    return (blade.vertices[t[0]].y + blade.vertices[t[1]].y + blade.vertices[t[2]].y) / 3.0;
+  };
+  for (auto f : labelled.left) {
+    EXPECT_TRUE(blade.patch_of(f) == "left_face" || blade.patch_of(f) == "lobe_left");
+    EXPECT_LT(centroid_y(f), centre + 1e-9);
+  }
+  for (auto f : labelled.right) EXPECT_GT(centroid_y(f), centre - 1e-9);
+  // The original is symmetric: both wings have the same area (their meshing may differ).
+  auto area = [&](const std::vector<std::uint32_t>& faces) {
+    double a = 0.0;
+    for (auto f : faces) {
+      const auto& t = blade.triangles[f];
+      const auto &p = blade.vertices[t[0]], &q = blade.vertices[t[1]], &w = blade.vertices[t[2]];
+      const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
+      const double vx = w.x - p.x, vy = w.y - p.y, vz = w.z - p.z;
+      a += 0.5 * std::sqrt(std::pow(uy * vz - uz * vy, 2) + std::pow(uz * vx - ux * vz, 2) +
+                           std::pow(ux * vy - uy * vx, 2));
+    }
+    return a;
+  };
+  EXPECT_GT(area(labelled.left), 0.004);
+  EXPECT_NEAR(area(labelled.left) / area(labelled.right), 1.0, 0.01);
+
+  geometry::TriangleMesh imported = blade;
+  imported.face_patch.clear();
+  imported.patch_names.clear();
+  const WingTriangles by_side = wing_triangles(imported);
+  EXPECT_EQ(by_side.basis, "axial side of the centroid");
+  EXPECT_EQ(by_side.left.size() + by_side.right.size(), imported.triangles.size());
+  for (auto f : by_side.left) EXPECT_LT(centroid_y(f), centre);
+}
+
+TEST(PlowshareCell, RefusesWhatItCannotRunWithTheKeyAtFault) {
+  const geometry::TriangleMesh blade = original_blade();
+  PlowshareCellInput starch = coarse_input(0.01);
+  starch.material = library_powder("corn_starch");
+  EXPECT_NE(refusal(blade, starch).find("material.shape"), std::string::npos);
+
+  PlowshareCellInput small_drum = coarse_input(0.01);
+  small_drum.cell.drum_radius_m = 0.15;
+  EXPECT_NE(refusal(blade, small_drum).find("cell.drum_radius_m"), std::string::npos);
+
+  PlowshareCellInput overfull = coarse_input(0.01);
+  overfull.cell.fill_mass_kg = 200.0;  // more than 0.0785 m3 of lattice holds at 2200 kg/m3
+  const std::string why = refusal(blade, overfull);
+  EXPECT_NE(why.find("cell.bulk_fill_fraction"), std::string::npos) << why;
+  EXPECT_NE(why.find("do not fit"), std::string::npos) << why;
+}
+
+TEST(PlowshareCell, MinimumDurationWaitsForTheFirstRodUpAfterTheRamp) {
+  // Paper shaft: 2 s ramp ending at 18.8496 rad, just past 6 pi; the rod is up at 1.5 pi +
+  // 2 pi k, so the first whole revolution starts at 7.5 pi.
+  CellSettings paper;
+  const double omega = 18.8496;
+  const double wait = (7.5 * kPi - 0.5 * omega * 2.0) / omega;
+  EXPECT_NEAR(minimum_cell_duration_s(paper, 3), 2.0 + wait + 3.02 * 2.0 * kPi / omega, 1e-9);
+  EXPECT_NEAR(wait, 0.25, 1e-3);
+  // The quick study's ramp ends just before the rod is up: no wait.
+  CellSettings quick;
+  quick.shaft_acceleration_rad_s2 = 37.70;
+  EXPECT_NEAR(minimum_cell_duration_s(quick, 3), omega / 37.70 + 3.02 * 2.0 * kPi / omega, 1e-4);
+}
+
+}  // namespace
+}  // namespace plowshare::design
