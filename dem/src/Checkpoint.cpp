@@ -8,7 +8,8 @@
 namespace plowshare::dem {
 namespace {
 
-constexpr char kMagic[16] = "PLOWSHARE-DEM-1";
+// Version 2: mesh motion states and mesh loads follow the pair contacts.
+constexpr char kMagic[16] = "PLOWSHARE-DEM-2";
 
 struct Fingerprint {
   std::uint64_t materials = 0;
@@ -72,6 +73,8 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
     put(out, p.wall_slot_mask);
     put(out, p.mesh_slots);
     put(out, sim.keyed_contacts());
+    put(out, sim.mesh_motion_states());
+    put(out, sim.mesh_loads());
     out.flush();
     if (!out) return "error while writing checkpoint '" + tmp + "'";
   }
@@ -98,11 +101,14 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
   in.read(reinterpret_cast<char*>(&step), sizeof step);
   ParticleStore p;
   std::vector<KeyedContact> contacts;
+  std::vector<MeshMotionState> motions;
+  std::vector<WallLoad> mesh_loads;
   const bool ok = get(in, p.position) && get(in, p.velocity) && get(in, p.omega) &&
                   get(in, p.force) && get(in, p.torque) && get(in, p.radius) && get(in, p.mass) &&
                   get(in, p.inv_mass) && get(in, p.inv_inertia) && get(in, p.material) &&
                   get(in, p.family) && get(in, p.id) && get(in, p.wall_slots) &&
-                  get(in, p.wall_slot_mask) && get(in, p.mesh_slots) && get(in, contacts);
+                  get(in, p.wall_slot_mask) && get(in, p.mesh_slots) && get(in, contacts) &&
+                  get(in, motions) && get(in, mesh_loads);
   if (!ok) return "checkpoint '" + path + "' is truncated";
   const std::size_t n = p.position.size();
   if (p.velocity.size() != n || p.id.size() != n || p.wall_slots.size() != n * kWallSlots ||
@@ -113,7 +119,10 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
                  "warning: checkpoint written with %lld threads, restarted with %lld: the "
                  "continuation is not bitwise identical\n",
                  (long long)f.threads, (long long)g.threads);
+  if (motions.size() != sim.settings().meshes.size() || mesh_loads.size() != motions.size())
+    return "checkpoint '" + path + "' is inconsistent";
   sim.restore_state(std::move(p), step, std::move(contacts));
+  sim.restore_mesh_motion(motions, mesh_loads);
   return std::nullopt;
 }
 

@@ -34,6 +34,10 @@ ErrorText MeshWallSettings::validate() const {
   }
   if (rotation) {
     if (auto e = rotation->validate()) return who + *e;
+    if (!motion.empty()) return who + "give either a rotation or motion phases, not both";
+  }
+  for (std::size_t k = 0; k < motion.size(); ++k) {
+    if (auto e = motion[k].validate()) return who + "motion phase " + std::to_string(k) + ": " + *e;
   }
   return std::nullopt;
 }

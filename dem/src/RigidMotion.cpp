@@ -86,6 +86,13 @@ Vec3 RigidMotion::angular_velocity(double t) const {
   return w;
 }
 
+double RigidMotion::rotation_angle_rad(double t) const {
+  double a = 0.0;
+  for (const auto& p : phases_)
+    if (p.kind == MotionPhase::Kind::rotation) a += p.travel_until(t);
+  return a;
+}
+
 Vec3 RigidMotion::velocity_at(const Vec3& world, double t) const {
   Vec3 v{};
   for (const auto& p : phases_) {

@@ -54,6 +54,31 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     }
     auto geometry = MeshWallGeometry::create(ms, mesh_cell_m);
     if (!geometry) return R::failure(geometry.error());
+    std::optional<RigidMotion> motion;
+    Vec3 servo_direction{};
+    if (!ms.motion.empty()) {
+      auto created = RigidMotion::create(ms.motion);
+      if (!created) return R::failure("mesh wall '" + ms.name + "': " + created.error());
+      motion = std::move(created).value();
+      // The torque is reported about the first rotation axis, if any.
+      for (const auto& ph : motion->phases()) {
+        if (ph.kind == MotionPhase::Kind::rotation) {
+          ms.torque_reference_m = ph.axis_point_m;
+          break;
+        }
+      }
+      for (const auto& ph : motion->phases()) {
+        if (ph.kind == MotionPhase::Kind::servo) {
+          servo_direction = ph.direction;
+          break;
+        }
+      }
+      // A run that starts late finds the mesh where its phases have brought it (a servo
+      // phase before the start would see no load: start servo phases at or after it).
+      if (settings.start_time_s > 0.0) motion->advance(0.0, settings.start_time_s, 0.0);
+    }
+    sim.mesh_motion_.push_back(std::move(motion));
+    sim.mesh_servo_direction_.push_back(servo_direction);
     sim.meshes_.push_back(std::move(geometry.value()));
     sim.triangle_force_sum_.emplace_back(ms.triangles.size(), Vec3{});
     sim.settings_.meshes[m] = ms;
@@ -62,7 +87,15 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   sim.mesh_loads_.assign(n_meshes, {});
   sim.mesh_rotation_.assign(n_meshes, {});
   sim.mesh_omega_.assign(n_meshes, {});
-  sim.mesh_origin_.assign(n_meshes, {});
+  sim.mesh_linear_velocity_.assign(n_meshes, {});
+  sim.mesh_rest_centre_.assign(n_meshes, {});
+  sim.mesh_world_centre_.assign(n_meshes, {});
+  sim.mesh_moving_.assign(n_meshes, 0);
+  sim.mesh_translating_.assign(n_meshes, 0);
+  for (std::size_t m = 0; m < n_meshes; ++m) {
+    sim.mesh_moving_[m] = sim.settings_.meshes[m].moves();
+    sim.mesh_translating_[m] = sim.mesh_motion_[m].has_value();
+  }
   sim.mesh_reference_.assign(n_meshes, {});
   for (std::size_t m = 0; m < n_meshes; ++m) sim.mesh_reference_[m] = sim.settings_.meshes[m].torque_reference_m;
   sim.wall_enabled_.assign(settings.walls.size(), true);
@@ -144,8 +177,38 @@ void Simulation::set_wall_enabled(std::size_t wall, bool enabled) {
 }
 
 double Simulation::mesh_angle_rad(std::size_t mesh) const {
+  if (const RigidMotion* m = mesh_motion(mesh)) return m->rotation_angle_rad(time_s());
   const auto& r = settings_.meshes.at(mesh).rotation;
   return r ? r->angle_rad(time_s()) : 0.0;
+}
+
+const RigidMotion* Simulation::mesh_motion(std::size_t mesh) const {
+  const auto& m = mesh_motion_.at(mesh);
+  return m ? &*m : nullptr;
+}
+
+std::vector<MeshMotionState> Simulation::mesh_motion_states() const {
+  std::vector<MeshMotionState> out(mesh_motion_.size());
+  for (std::size_t m = 0; m < mesh_motion_.size(); ++m)
+    if (mesh_motion_[m]) out[m] = {mesh_motion_[m]->pose(), mesh_motion_[m]->servo_speed_m_s()};
+  return out;
+}
+
+void Simulation::restore_mesh_motion(const std::vector<MeshMotionState>& states,
+                                     const std::vector<WallLoad>& loads) {
+  for (std::size_t m = 0; m < mesh_motion_.size() && m < states.size(); ++m)
+    if (mesh_motion_[m]) mesh_motion_[m]->restore(states[m].pose, states[m].servo_speed_m_s);
+  if (loads.size() == mesh_loads_.size()) mesh_loads_ = loads;
+}
+
+void Simulation::advance_mesh_motions(double t_s, double dt_s) {
+  for (std::size_t m = 0; m < mesh_motion_.size(); ++m) {
+    if (!mesh_motion_[m]) continue;
+    // The servo reads the particles' reaction along its push direction from the last
+    // evaluation (what a load cell on the lid shows).
+    const double measured = -dot(mesh_loads_[m].force_n, mesh_servo_direction_[m]);
+    mesh_motion_[m]->advance(t_s, dt_s, measured);
+  }
 }
 
 void Simulation::reset_triangle_forces() {
@@ -257,6 +320,7 @@ void Simulation::step() {
     p.position[i] += dt * p.velocity[i];
     max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
   }
+  if (!mesh_motion_.empty()) advance_mesh_motions(time_s(), dt);
   ++step_count_;
   if (rebuild_requested_ || 4.0 * max_d2 > skin_m_ * skin_m_) rebuild();
   compute_forces(dt);

@@ -53,9 +53,9 @@ EnergyReport Simulation::energies() const {
   std::vector<MeshContactCandidate> candidates(32);
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
-      const bool moving = settings_.meshes[m].rotation.has_value();
-      const Vec3 o = mesh_origin_[m];
-      const Vec3 x = moving ? o + mesh_rotation_[m].apply_inverse(p.position[i] - o) : p.position[i];
+      const Vec3 o = mesh_world_centre_[m];
+      const Vec3 x = mesh_moving_[m] ? mesh_rest_centre_[m] + mesh_rotation_[m].apply_inverse(p.position[i] - o)
+                                     : p.position[i];
       const std::size_t found = meshes_[m].sphere_contacts(x, p.radius[i], candidates, query);
       if (found > candidates.size()) continue;
       const auto& c = materials_.wall_pair(p.material[i], settings_.meshes[m].material);

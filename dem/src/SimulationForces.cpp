@@ -113,9 +113,9 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   auto& contributions = triangle_contributions_[tid];
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     const MeshWallSettings& ms = settings_.meshes[m];
-    const bool moving = ms.rotation.has_value();
-    const Vec3 origin = mesh_origin_[m];
-    const Vec3 x_rest = moving ? origin + mesh_rotation_[m].apply_inverse(x - origin) : x;
+    const bool moving = mesh_moving_[m];
+    const Vec3 origin = mesh_world_centre_[m];
+    const Vec3 x_rest = moving ? mesh_rest_centre_[m] + mesh_rotation_[m].apply_inverse(x - origin) : x;
     const std::size_t found = meshes_[m].sphere_contacts(x_rest, r, candidates, query);
     if (found > candidates.size()) {
       ++overflow;  // more triangles within reach than the buffer holds: none used, counted
@@ -126,7 +126,8 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       if (!(k.distance_m > 0.0)) continue;  // centre on the surface: no normal
       const Vec3 n_rest = (k.point - x_rest) * (1.0 / k.distance_m);
       const Vec3 normal = moving ? mesh_rotation_[m].apply(n_rest) : n_rest;
-      const ContactGeometry g = rigid_surface_contact(p, i, normal, k.distance_m, mesh_omega_[m], origin);
+      ContactGeometry g = rigid_surface_contact(p, i, normal, k.distance_m, mesh_omega_[m], origin);
+      if (mesh_translating_[m]) g.relative_velocity -= mesh_linear_velocity_[m];
       const Vec3 contact = x + g.lever_i;
       // The slot of this mesh whose last point is nearest, within half a radius; else a free one.
       int slot = -1;
@@ -177,6 +178,24 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   }
 }
 
+void Simulation::update_mesh_kinematics(double t_now) {
+  for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    if (const auto& rot = settings_.meshes[m].rotation) {
+      mesh_rotation_[m] = Rotation::about(rot->axis, rot->angle_rad(t_now));
+      mesh_omega_[m] = rot->axis * rot->omega_rad_s(t_now);
+      mesh_rest_centre_[m] = rot->origin_m;
+      mesh_world_centre_[m] = rot->origin_m;
+    } else if (const auto& motion = mesh_motion_[m]) {
+      const RigidPose& pose = motion->pose();
+      mesh_rotation_[m] = Rotation::from(pose.rotation);
+      mesh_rest_centre_[m] = {};
+      mesh_world_centre_[m] = pose.translation;
+      mesh_omega_[m] = motion->angular_velocity(t_now);
+      mesh_linear_velocity_[m] = motion->velocity_at(pose.translation, t_now);
+    }
+  }
+}
+
 void Simulation::compute_forces(double history_dt_s) {
   history_dt_s_ = history_dt_s;
   ParticleStore& p = particles_;
@@ -203,13 +222,7 @@ void Simulation::compute_forces(double history_dt_s) {
       face_mode_[fi] = kFaceStatic;
   }
   const std::size_t n_meshes = meshes_.size();
-  for (std::size_t m = 0; m < n_meshes; ++m) {
-    const auto& rot = settings_.meshes[m].rotation;
-    if (!rot) continue;
-    mesh_rotation_[m] = Rotation::about(rot->axis, rot->angle_rad(t_now));
-    mesh_omega_[m] = rot->axis * rot->omega_rad_s(t_now);
-    mesh_origin_[m] = rot->origin_m;
-  }
+  update_mesh_kinematics(t_now);
   const int t_count = active_threads_;
   if (n_meshes > 0) {
     mesh_query_.resize(std::size_t(t_count));

@@ -147,8 +147,44 @@ dem::RotationProfile parse_rotation(const DemScenarioTable& r) {
   return p;
 }
 
+dem::MotionPhase parse_motion_phase(const DemScenarioTable& t) {
+  dem::MotionPhase p;
+  const std::string kind = t.string("kind");
+  if (kind == "rotation") {
+    t.allow_only({"kind", "axis_point_m", "axis", "omega_rad_s", "ramp_time_s", "start_time_s",
+                  "end_time_s"});
+    p.kind = dem::MotionPhase::Kind::rotation;
+    p.axis_point_m = t.vec3("axis_point_m");
+    p.direction = t.vec3("axis");
+    if (!(norm(p.direction) > 0.0)) t.fail("axis", "must be non-zero");
+    p.final_speed = t.number("omega_rad_s");
+  } else if (kind == "translation") {
+    t.allow_only({"kind", "direction", "speed_m_s", "ramp_time_s", "start_time_s", "end_time_s"});
+    p.kind = dem::MotionPhase::Kind::translation;
+    p.direction = t.vec3("direction");
+    if (!(norm(p.direction) > 0.0)) t.fail("direction", "must be non-zero");
+    p.final_speed = t.number("speed_m_s");
+  } else if (kind == "servo") {
+    t.allow_only({"kind", "direction", "target_force_n", "gain_m_s_per_n", "max_speed_m_s",
+                  "start_time_s", "end_time_s"});
+    p.kind = dem::MotionPhase::Kind::servo;
+    p.direction = t.vec3("direction");
+    if (!(norm(p.direction) > 0.0)) t.fail("direction", "must be non-zero");
+    p.target_force_n = t.number("target_force_n");
+    p.gain_m_s_per_n = t.positive("gain_m_s_per_n");
+    p.max_speed_m_s = t.positive("max_speed_m_s");
+  } else {
+    t.fail("kind", "must be \"rotation\", \"translation\" or \"servo\"");
+  }
+  if (p.kind != dem::MotionPhase::Kind::servo) p.ramp_time_s = t.non_negative_or("ramp_time_s", 0.0);
+  p.start_time_s = t.non_negative_or("start_time_s", 0.0);
+  p.end_time_s = t.number_or("end_time_s", p.end_time_s);
+  if (!(p.end_time_s > p.start_time_s)) t.fail("end_time_s", "must be after start_time_s");
+  return p;
+}
+
 void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s) {
-  t.allow_only({"name", "material", "file", "scale", "translate_m", "rotation"});
+  t.allow_only({"name", "material", "file", "scale", "translate_m", "rotation", "motion"});
   dem::MeshWallSettings m;
   m.name = t.string("name");
   m.material = material_ref(c, t, "material");
@@ -168,6 +204,17 @@ void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s) {
   m.face_patch = loaded.mesh.face_patch;
   m.patch_names = loaded.mesh.patch_names;
   if (auto r = t.table("rotation")) m.rotation = parse_rotation(*r);
+  if (const toml::node* n = t.node("motion")) {
+    if (m.rotation) t.fail("motion", "give either rotation or motion, not both");
+    const toml::array* a = n->as_array();
+    if (!a || a->empty()) t.fail("motion", "must be a non-empty array of phase tables");
+    for (std::size_t k = 0; k < a->size(); ++k) {
+      const toml::table* phase = a->get(k)->as_table();
+      if (!phase) t.fail("motion", "must be a non-empty array of phase tables");
+      m.motion.push_back(parse_motion_phase(
+          DemScenarioTable(*phase, t.file(), t.key_path("motion") + "[" + std::to_string(k) + "]")));
+    }
+  }
   if (auto e = m.validate()) t.fail("file", *e);
   for (const auto& other : s.simulation.meshes)
     if (other.name == m.name) t.fail("name", "duplicate mesh name '" + m.name + "'");

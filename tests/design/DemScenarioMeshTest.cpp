@@ -2,6 +2,7 @@
 // the output; a missing or broken file is refused with file, line and key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -113,6 +114,58 @@ TEST(DemScenarioMesh, PeerDataFileGivesTheExactParticles) {
   parsed = parse_dem_scenario(text, (dir / "case.toml").string(), "");
   ASSERT_FALSE(parsed.ok());
   EXPECT_NE(parsed.error().find("insert[0].file"), std::string::npos) << parsed.error();
+}
+
+}  // namespace
+}  // namespace plowshare::design
+
+namespace plowshare::design {
+namespace {
+
+TEST(DemScenarioMesh, MotionPhasesParseAndBadOnesNameTheLineAndKey) {
+  const fs::path dir = scratch();
+  geometry::write_mesh(geometry::make_box_mesh({0.0, 0.0, -0.001}, {0.06, 0.03, 0.002}, 0.01), dir / "paddle.stl");
+  std::string text = kScenario;
+  const std::string rotation_line =
+      "rotation = { origin_m = [0, 0, 0.02], axis = [0, 1, 0], omega_rad_s = 5.0 }\n";
+  text.replace(text.find(rotation_line), rotation_line.size(),
+               "\n[[mesh.motion]]\nkind = \"translation\"\ndirection = [0, 0, -1]\nspeed_m_s = 0.01\n"
+               "end_time_s = 0.005\n"
+               "\n[[mesh.motion]]\nkind = \"rotation\"\naxis_point_m = [0, 0, 0]\naxis = [0, 0, 1]\n"
+               "omega_rad_s = 3.0\nramp_time_s = 0.01\nstart_time_s = 0.005\n"
+               "\n[[mesh.motion]]\nkind = \"servo\"\ndirection = [0, 0, -1]\ntarget_force_n = 2.0\n"
+               "gain_m_s_per_n = 0.01\nmax_speed_m_s = 0.02\nstart_time_s = 0.01\n\n");
+  std::ofstream(dir / "moving.toml") << text;
+  auto parsed = parse_dem_scenario(text, (dir / "moving.toml").string(), "");
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  const auto& phases = parsed->simulation.meshes[0].motion;
+  ASSERT_EQ(phases.size(), 3u);
+  EXPECT_EQ(phases[0].kind, dem::MotionPhase::Kind::translation);
+  EXPECT_DOUBLE_EQ(phases[0].end_time_s, 0.005);
+  EXPECT_DOUBLE_EQ(phases[1].final_speed, 3.0);
+  EXPECT_DOUBLE_EQ(phases[2].target_force_n, 2.0);
+  std::ostringstream log;
+  EXPECT_EQ(run_dem_scenario_file((dir / "moving.toml").string(), dir.string(), log), 0) << log.str();
+
+  std::string bad = text;
+  bad.replace(bad.find("\"servo\""), 7, "\"wobble\"");
+  parsed = parse_dem_scenario(bad, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  const auto line = 1 + std::count(bad.begin(), bad.begin() + bad.find("\"wobble\""), '\n');
+  EXPECT_NE(parsed.error().find("case.toml:" + std::to_string(line) + ": mesh[0].motion[2].kind: must be"),
+            std::string::npos)
+      << parsed.error();
+  bad = text;
+  bad.replace(bad.find("speed_m_s = 0.01"), 16, "speed = 0.01");
+  parsed = parse_dem_scenario(bad, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.error().find("mesh[0].motion[0].speed: unknown key"), std::string::npos) << parsed.error();
+  bad = text;
+  bad.insert(bad.find("\n[[mesh.motion]]"), "\nrotation = { origin_m = [0, 0, 0], axis = [0, 1, 0], omega_rad_s = 1.0 }");
+  parsed = parse_dem_scenario(bad, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.error().find("mesh[0].motion: give either rotation or motion"), std::string::npos)
+      << parsed.error();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "dem/MeshContactFilter.h"
 #include "dem/Result.h"
+#include "dem/RigidMotion.h"
 #include "dem/RotationProfile.h"
 #include "dem/TriangleGrid.h"
 #include "dem/TriangleMeshTopology.h"
@@ -25,8 +26,16 @@ struct MeshWallSettings {
   std::vector<std::uint16_t> face_patch;  // optional, one per triangle
   std::vector<std::string> patch_names;
   unsigned material = 0;
+  // Prescribed motion: either the closed-form `rotation` (kept as it was, evaluated exactly at
+  // every step) or the general phase list `motion` (RigidMotion: rotations, translations,
+  // composed phases, a servo), not both.
   std::optional<RotationProfile> rotation;
-  Vec3 torque_reference_m;  // torque about this point (the rotation origin when rotating)
+  std::vector<MotionPhase> motion;
+  // Torque about this point; replaced by the rotation origin (or the first rotation phase's
+  // axis point) when the mesh turns, so the axial component is the torque about the axis.
+  Vec3 torque_reference_m;
+
+  bool moves() const { return rotation.has_value() || !motion.empty(); }
 
   // Indices in range, finite coordinates, no zero-area triangle, labels consistent.
   ErrorText validate() const;

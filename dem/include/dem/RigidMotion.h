@@ -59,6 +59,14 @@ class RigidMotion {
   Vec3 angular_velocity(double t_s) const;
   // Current servo speed (m/s): what the servo commanded for the last step.
   double servo_speed_m_s() const { return servo_speed_; }
+  // Sum of the rotation phases' travelled angles until t (rad), for output.
+  double rotation_angle_rad(double t_s) const;
+  // Checkpoint support: the whole dynamic state is the pose and the servo speed.
+  void restore(const RigidPose& pose, double servo_speed_m_s) {
+    pose_ = pose;
+    servo_speed_ = servo_speed_m_s;
+  }
+  const std::vector<MotionPhase>& phases() const { return phases_; }
 
  private:
   std::vector<MotionPhase> phases_;

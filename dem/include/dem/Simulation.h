@@ -18,6 +18,12 @@
 
 namespace plowshare::dem {
 
+// Dynamic state of a mesh wall's RigidMotion, for checkpoints.
+struct MeshMotionState {
+  RigidPose pose;
+  double servo_speed_m_s = 0.0;
+};
+
 struct EnergyReport {
   double translational_j = 0.0;
   double rotational_j = 0.0;
@@ -65,6 +71,13 @@ class Simulation {
   std::uint64_t triangle_force_evaluations() const { return triangle_force_evaluations_; }
   void reset_triangle_forces();
   double mesh_angle_rad(std::size_t mesh) const;
+  // The mesh's phase motion, or null when it has none (fixed, or the closed-form rotation).
+  const RigidMotion* mesh_motion(std::size_t mesh) const;
+  // Checkpoint support for mesh motions (one entry per mesh; ignored for meshes without one)
+  // and the mesh loads of the last evaluation, which the servo reads at the next step.
+  std::vector<MeshMotionState> mesh_motion_states() const;
+  void restore_mesh_motion(const std::vector<MeshMotionState>& states,
+                           const std::vector<WallLoad>& loads);
   std::size_t mesh_contacts() const { return mesh_contacts_; }
   std::size_t mesh_slot_overflows() const { return mesh_slot_overflows_; }
   void set_wall_enabled(std::size_t wall, bool enabled);
@@ -116,9 +129,21 @@ class Simulation {
   std::vector<WallLoad> wall_loads_;
   std::vector<MeshWallGeometry> meshes_;
   std::vector<WallLoad> mesh_loads_;
+  // Per-step mesh kinematics: x_rest = rest_centre + R^T (x - world_centre); the surface
+  // velocity at x is linear_velocity + omega x (x - world_centre). The closed-form rotation
+  // uses its origin as both centres (as before, bitwise); a phase motion uses the pose
+  // (rest centre 0, world centre its translation).
+  std::vector<std::optional<RigidMotion>> mesh_motion_;
+  std::vector<std::uint8_t> mesh_moving_;
+  std::vector<std::uint8_t> mesh_translating_;  // linear_velocity may be non-zero
+  std::vector<Vec3> mesh_servo_direction_;      // zero when the mesh has no servo phase
   std::vector<Rotation> mesh_rotation_;
   std::vector<Vec3> mesh_omega_;
-  std::vector<Vec3> mesh_origin_;
+  std::vector<Vec3> mesh_linear_velocity_;
+  std::vector<Vec3> mesh_rest_centre_;
+  std::vector<Vec3> mesh_world_centre_;
+  void update_mesh_kinematics(double t_s);
+  void advance_mesh_motions(double t_s, double dt_s);
   std::vector<Vec3> mesh_reference_;
   std::vector<std::vector<Vec3>> triangle_force_sum_;
   std::uint64_t triangle_force_evaluations_ = 0;
