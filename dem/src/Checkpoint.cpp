@@ -8,7 +8,7 @@
 namespace plowshare::dem {
 namespace {
 
-// Version 2: mesh motion states and mesh loads follow the pair contacts.
+// Version 2: clump members' body index, mesh motion states and mesh loads, clump bodies.
 constexpr char kMagic[16] = "PLOWSHARE-DEM-2";
 
 struct Fingerprint {
@@ -17,13 +17,14 @@ struct Fingerprint {
   double time_step_s = 0.0;
   double start_time_s = 0.0;
   std::int64_t threads = 0;
+  std::uint64_t clump_templates = 0;
 };
 
 Fingerprint fingerprint(const Simulation& sim) {
   return {sim.materials().size(),
           sim.settings().walls.size() + (std::uint64_t(sim.settings().meshes.size()) << 32),
           sim.time_step_s(),
-          sim.settings().start_time_s, sim.threads()};
+          sim.settings().start_time_s, sim.threads(), sim.clump_templates().size()};
 }
 
 template <typename T>
@@ -69,12 +70,28 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
     put(out, p.material);
     put(out, p.family);
     put(out, p.id);
+    put(out, p.body);
     put(out, p.wall_slots);
     put(out, p.wall_slot_mask);
     put(out, p.mesh_slots);
     put(out, sim.keyed_contacts());
     put(out, sim.mesh_motion_states());
     put(out, sim.mesh_loads());
+    const BodyStore& b = sim.bodies();
+    put(out, b.position);
+    put(out, b.velocity);
+    put(out, b.orientation);
+    put(out, b.body_momentum);
+    put(out, b.principal_inertia);
+    put(out, b.force);
+    put(out, b.torque);
+    put(out, b.mass);
+    put(out, b.inv_mass);
+    put(out, b.template_index);
+    put(out, b.material);
+    put(out, b.family);
+    put(out, b.first_member_id);
+    put(out, b.member_count);
     out.flush();
     if (!out) return "error while writing checkpoint '" + tmp + "'";
   }
@@ -94,9 +111,9 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
   in.read(reinterpret_cast<char*>(&f), sizeof f);
   const Fingerprint g = fingerprint(sim);
   if (!in || f.materials != g.materials || f.walls != g.walls || f.time_step_s != g.time_step_s ||
-      f.start_time_s != g.start_time_s)
+      f.start_time_s != g.start_time_s || f.clump_templates != g.clump_templates)
     return "checkpoint '" + path +
-           "' was written by a different set-up (materials, walls or time step differ)";
+           "' was written by a different set-up (materials, walls, clump templates or time step differ)";
   std::uint64_t step = 0;
   in.read(reinterpret_cast<char*>(&step), sizeof step);
   ParticleStore p;
@@ -106,13 +123,20 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
   const bool ok = get(in, p.position) && get(in, p.velocity) && get(in, p.omega) &&
                   get(in, p.force) && get(in, p.torque) && get(in, p.radius) && get(in, p.mass) &&
                   get(in, p.inv_mass) && get(in, p.inv_inertia) && get(in, p.material) &&
-                  get(in, p.family) && get(in, p.id) && get(in, p.wall_slots) &&
+                  get(in, p.family) && get(in, p.id) && get(in, p.body) && get(in, p.wall_slots) &&
                   get(in, p.wall_slot_mask) && get(in, p.mesh_slots) && get(in, contacts) &&
                   get(in, motions) && get(in, mesh_loads);
-  if (!ok) return "checkpoint '" + path + "' is truncated";
+  BodyStore b;
+  const bool bodies_ok = ok && get(in, b.position) && get(in, b.velocity) && get(in, b.orientation) &&
+                         get(in, b.body_momentum) && get(in, b.principal_inertia) && get(in, b.force) &&
+                         get(in, b.torque) && get(in, b.mass) && get(in, b.inv_mass) &&
+                         get(in, b.template_index) && get(in, b.material) && get(in, b.family) &&
+                         get(in, b.first_member_id) && get(in, b.member_count);
+  if (!bodies_ok) return "checkpoint '" + path + "' is truncated";
   const std::size_t n = p.position.size();
   if (p.velocity.size() != n || p.id.size() != n || p.wall_slots.size() != n * kWallSlots ||
-      p.wall_slot_mask.size() != n || p.mesh_slots.size() != n * kMeshSlots)
+      p.wall_slot_mask.size() != n || p.mesh_slots.size() != n * kMeshSlots || p.body.size() != n ||
+      b.member_count.size() != b.position.size())
     return "checkpoint '" + path + "' is inconsistent";
   if (f.threads != g.threads)
     std::fprintf(stderr,
@@ -121,7 +145,9 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
                  (long long)f.threads, (long long)g.threads);
   if (motions.size() != sim.settings().meshes.size() || mesh_loads.size() != motions.size())
     return "checkpoint '" + path + "' is inconsistent";
-  sim.restore_state(std::move(p), step, std::move(contacts));
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.template_index[k] >= sim.clump_templates().size()) return "checkpoint '" + path + "' is inconsistent";
+  sim.restore_state(std::move(p), step, std::move(contacts), std::move(b));
   sim.restore_mesh_motion(motions, mesh_loads);
   return std::nullopt;
 }

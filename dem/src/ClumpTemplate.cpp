@@ -85,6 +85,19 @@ Result<ClumpTemplate> make_clump_template(std::string name, std::vector<ClumpSph
     }
   }
   if (cells_across < 20) return Result<ClumpTemplate>::failure("clump " + name + ": cells_across must be >= 20");
+  if (spheres.size() == 1) {
+    // Exactly a sphere (no grid error), so that a one-sphere clump moves as the same sphere.
+    const double r = spheres[0].radius_m;
+    ClumpTemplate t;
+    t.name = std::move(name);
+    t.volume_m3 = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double moment = 0.4 * t.volume_m3 * r * r;
+    t.principal_moments_m5 = {moment, moment, moment};
+    t.input_centre_of_mass_m = spheres[0].centre_m;
+    t.members = {{{0.0, 0.0, 0.0}, r}};
+    t.bounding_radius_m = r;
+    return t;
+  }
   const Moments m = union_moments(spheres, cells_across);
   const Vec3 c{m.x / m.v, m.y / m.v, m.z / m.v};
   // Second moments about the centre of mass, then the inertia tensor (per unit density).

@@ -129,6 +129,27 @@ void Hdf5Output::on_start(const Simulation& sim) {
     add_series(g + "/angle", "rad", 1);
     add_series(g + "/contacts", "1", 1);
   }
+  const auto& templates = sim.clump_templates();
+  if (!templates.empty()) {
+    // Member spheres of each template in its principal frame: with a clump's position and
+    // orientation (snapshots' clumps group) a viewer can draw it.
+    const hid_t tg = H5Gcreate2(file_, "/clump_templates", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for (std::size_t k = 0; k < templates.size(); ++k) {
+      const hid_t g = H5Gcreate2(tg, std::to_string(k).c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      write_string_attribute(g, "name", templates[k].name);
+      write_double_attribute(g, "volume_m3", templates[k].volume_m3);
+      write_double_attribute(g, "bounding_radius_m", templates[k].bounding_radius_m);
+      std::vector<double> c, r;
+      for (const auto& m : templates[k].members) {
+        c.insert(c.end(), {m.centre_m.x, m.centre_m.y, m.centre_m.z});
+        r.push_back(m.radius_m);
+      }
+      write_array(g, "member_centre", H5T_NATIVE_DOUBLE, c.data(), r.size(), 3, "m");
+      write_array(g, "member_radius", H5T_NATIVE_DOUBLE, r.data(), r.size(), 1, "m");
+      H5Gclose(g);
+    }
+    H5Gclose(tg);
+  }
   const hid_t root = H5Gopen2(file_, "/", H5P_DEFAULT);
   write_double_attribute(root, "time_step_s", sim.time_step_s());
   write_string_attribute(root, "layout", "plowshare dem output 1 (docs/dem-output.md)");
@@ -200,6 +221,7 @@ void Hdf5Output::write_state(const Simulation& sim, const std::string& group_pat
   for (std::size_t i = 0; i < n; ++i) row_of[p.id[i]] = std::uint32_t(i);
   std::vector<double> x(3 * n), v(3 * n), w(3 * n), r(n);
   std::vector<std::uint32_t> mat(n), fam(n), ids(n);
+  std::vector<std::int32_t> body(n);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t i = row_of[k];
     const Vec3 a = p.position[i], b = p.velocity[i], c = p.omega[i];
@@ -210,6 +232,7 @@ void Hdf5Output::write_state(const Simulation& sim, const std::string& group_pat
     mat[k] = p.material[i];
     fam[k] = p.family[i];
     ids[k] = p.id[i];
+    body[k] = p.body[i];
   }
   const hid_t g = H5Gcreate2(file_, group_path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   write_double_attribute(g, "time_s", sim.time_s());
@@ -221,6 +244,34 @@ void Hdf5Output::write_state(const Simulation& sim, const std::string& group_pat
   write_array(g, "material", H5T_NATIVE_UINT32, mat.data(), n, 1, "1");
   write_array(g, "family", H5T_NATIVE_UINT32, fam.data(), n, 1, "1");
   write_array(g, "id", H5T_NATIVE_UINT32, ids.data(), n, 1, "1");
+  write_array(g, "body", H5T_NATIVE_INT32, body.data(), n, 1, "1");
+  const BodyStore& b = sim.bodies();
+  if (b.size() > 0) {
+    const std::size_t nb = b.size();
+    std::vector<double> bx(3 * nb), bv(3 * nb), bw(3 * nb), bq(4 * nb);
+    for (std::size_t k = 0; k < nb; ++k) {
+      const Vec3 w = b.omega(k);
+      const Quaternion q = b.orientation[k];
+      for (int c = 0; c < 3; ++c) {
+        bx[3 * k + c] = c == 0 ? b.position[k].x : c == 1 ? b.position[k].y : b.position[k].z;
+        bv[3 * k + c] = c == 0 ? b.velocity[k].x : c == 1 ? b.velocity[k].y : b.velocity[k].z;
+        bw[3 * k + c] = c == 0 ? w.x : c == 1 ? w.y : w.z;
+      }
+      bq[4 * k] = q.w, bq[4 * k + 1] = q.x, bq[4 * k + 2] = q.y, bq[4 * k + 3] = q.z;
+    }
+    const hid_t cg = H5Gcreate2(g, "clumps", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    write_string_attribute(cg, "description",
+                           "rigid clumps, row k is body k (the particles' body index); members are "
+                           "the particles with that body index");
+    write_array(cg, "position", H5T_NATIVE_DOUBLE, bx.data(), nb, 3, "m");
+    write_array(cg, "orientation", H5T_NATIVE_DOUBLE, bq.data(), nb, 4, "1 (w, x, y, z: template frame to world)");
+    write_array(cg, "velocity", H5T_NATIVE_DOUBLE, bv.data(), nb, 3, "m/s");
+    write_array(cg, "angular_velocity", H5T_NATIVE_DOUBLE, bw.data(), nb, 3, "rad/s");
+    write_array(cg, "template", H5T_NATIVE_UINT32, b.template_index.data(), nb, 1, "1");
+    write_array(cg, "material", H5T_NATIVE_UINT32, b.material.data(), nb, 1, "1");
+    write_array(cg, "family", H5T_NATIVE_UINT32, b.family.data(), nb, 1, "1");
+    H5Gclose(cg);
+  }
   H5Gclose(g);
   snapshots_.push_back({group_path, sim.time_s(), n});
 }
@@ -283,6 +334,10 @@ void Hdf5Output::write_xdmf() const {
       item(v, 1, "UInt", 4);
       out << "    </Attribute>\n";
     }
+    // Clump members are drawn as the spheres they are; body colours them by clump.
+    out << "    <Attribute Name=\"body\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+    item("body", 1, "Int", 4);
+    out << "    </Attribute>\n";
     out << "   </Grid>\n";
   }
   out << "  </Grid>\n </Domain>\n</Xdmf>\n";

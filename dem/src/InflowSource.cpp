@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/ClumpInsertion.h"
 #include "dem/RandomFill.h"
 
 namespace plowshare::dem {
@@ -10,7 +11,7 @@ namespace plowshare::dem {
 ErrorText InflowSettings::validate() const {
   if (auto e = region.validate()) return "inflow: " + *e;
   if (!(mass_rate_kg_s > 0.0)) return "inflow: mass rate must be > 0";
-  if (!(min_radius_m > 0.0 && max_radius_m >= min_radius_m))
+  if (clump_template < 0 && !(min_radius_m > 0.0 && max_radius_m >= min_radius_m))
     return "inflow: radius range must satisfy 0 < min <= max";
   if (check_every_steps == 0) return "inflow: check_every_steps must be > 0";
   return std::nullopt;
@@ -34,9 +35,21 @@ std::size_t InflowSource::apply(Simulation& sim) const {
   std::vector<ParticleSpec> nearby;
   Vec3 lo, hi;
   s.region.bounds(lo, hi);
-  const double reach = 2.0 * s.max_radius_m;
+  const bool clumps = s.clump_template >= 0;
+  if (clumps && std::size_t(s.clump_template) >= sim.clump_templates().size()) return 0;
+  const double insert_radius =
+      clumps ? sim.clump_templates()[std::size_t(s.clump_template)].bounding_radius_m : s.max_radius_m;
+  const double reach = 2.0 * insert_radius;
+  if (clumps) {
+    const BodyStore& b = sim.bodies();
+    for (std::size_t k = 0; k < b.size(); ++k) {
+      if (b.family[k] != s.family) continue;
+      inserted_kg += b.mass[k];
+      ++inserted;
+    }
+  }
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.family[i] == s.family) {
+    if (!clumps && p.family[i] == s.family) {
       inserted_kg += p.mass[i];
       ++inserted;
     }
@@ -63,6 +76,22 @@ std::size_t InflowSource::apply(Simulation& sim) const {
   // The seed depends on how much was inserted so far, so a restart draws the same particles.
   f.seed = s.seed * 1000003ull + inserted;
   f.max_attempts = 20000;
+  if (clumps) {
+    ClumpSpec prototype;
+    prototype.template_index = unsigned(s.clump_template);
+    prototype.material = s.material;
+    prototype.family = s.family;
+    const ClumpTemplate& t = sim.clump_templates()[std::size_t(s.clump_template)];
+    auto fill = random_clump_fill(f, t, prototype, nearby);
+    if (!fill) {
+      f.target_mass_kg = 0.0;
+      f.target_count = 1;
+      fill = random_clump_fill(f, t, prototype, nearby);
+      if (!fill) return 0;
+    }
+    sim.add_clumps(fill.value());
+    return fill.value().size();
+  }
   auto fill = random_fill(f, nearby);
   if (!fill) {
     // Region full for now: insert what fits one particle at a time next time.

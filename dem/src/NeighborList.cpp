@@ -69,10 +69,12 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
     const int iz = int(c / (std::size_t(nx) * ny));
     const Vec3 xi = p.position[i];
     const double ri = p.radius[i] + skin_m;
+    // Members of one clump never interact: their pairs are left out here, once per rebuild.
+    const std::int32_t bi = p.body[i];
     auto scan = [&](std::uint32_t cell, std::uint32_t first) {
       for (std::uint32_t j = first; j < cell_start_[cell + 1]; ++j) {
         const double cut = ri + p.radius[j];
-        if (norm2(p.position[j] - xi) < cut * cut) emit(j);
+        if (norm2(p.position[j] - xi) < cut * cut && (bi < 0 || p.body[j] != bi)) emit(j);
       }
     };
     scan(c, std::uint32_t(i + 1));

@@ -19,9 +19,19 @@ void ParticleStore::push_back(const ParticleSpec& s, double density_kg_m3, std::
   material.push_back(s.material);
   family.push_back(s.family);
   id.push_back(new_id);
+  body.push_back(-1);
   for (int k = 0; k < kWallSlots; ++k) wall_slots.push_back({});
   wall_slot_mask.push_back(0);
   for (int k = 0; k < kMeshSlots; ++k) mesh_slots.push_back({});
+}
+
+void ParticleStore::push_back_member(const ParticleSpec& s, std::int32_t body_index,
+                                     double body_mass_kg, std::uint32_t new_id) {
+  push_back(s, 1.0, new_id);
+  mass.back() = body_mass_kg;
+  inv_mass.back() = 1.0 / body_mass_kg;
+  inv_inertia.back() = 0.0;  // unused: members turn with their body
+  body.back() = body_index;
 }
 
 namespace {
@@ -57,6 +67,10 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
     permute_field(id, order, s);
   }
   {
+    std::vector<std::int32_t> s;
+    permute_field(body, order, s);
+  }
+  {
     std::vector<std::uint8_t> s;
     permute_field(wall_slot_mask, order, s);
   }
@@ -74,7 +88,7 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
 
 std::size_t ParticleStore::memory_bytes() const {
   return position.capacity() * sizeof(Vec3) * 5 + radius.capacity() * sizeof(double) * 4 +
-         material.capacity() * sizeof(std::uint32_t) * 3 +
+         material.capacity() * sizeof(std::uint32_t) * 4 +
          wall_slots.capacity() * sizeof(WallContactSlot) + wall_slot_mask.capacity() +
          mesh_slots.capacity() * sizeof(MeshContactSlot);
 }

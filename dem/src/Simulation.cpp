@@ -18,6 +18,21 @@ ErrorText Simulation::check_particle(const ParticleSpec& s) const {
   return std::nullopt;
 }
 
+ErrorText Simulation::check_clump(const ClumpSpec& s) const {
+  if (s.template_index >= settings_.clump_templates.size())
+    return "clump template index " + std::to_string(s.template_index) + " out of range (" +
+           std::to_string(settings_.clump_templates.size()) + " templates)";
+  if (s.material >= materials_.size()) return "clump material index out of range";
+  const Vec3 v[3] = {s.position_m, s.velocity_m_s, s.omega_rad_s};
+  for (const auto& x : v)
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+      return "clump position, velocity and angular velocity must be finite";
+  const Quaternion& q = s.orientation;
+  const double qn = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  if (!(qn > 0.0) || !std::isfinite(qn)) return "clump orientation quaternion must be finite and non-zero";
+  return std::nullopt;
+}
+
 Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   using R = Result<Simulation>;
   if (auto e = settings.models.validate()) return R::failure(*e);
@@ -41,7 +56,24 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     auto faces = make_faces(ws, std::uint32_t(w));
     sim.faces_.insert(sim.faces_.end(), faces.begin(), faces.end());
   }
-  double mesh_cell_m = 0.0;
+  for (std::size_t k = 0; k < settings.clump_templates.size(); ++k) {
+    const ClumpTemplate& t = settings.clump_templates[k];
+    const std::string who = "clump template " + std::to_string(k) + " '" + t.name + "': ";
+    if (t.members.empty()) return R::failure(who + "has no member spheres");
+    for (const auto& m : t.members)
+      if (!(m.radius_m > 0.0) || !std::isfinite(m.radius_m)) return R::failure(who + "member radius must be > 0");
+    const Vec3 I = t.principal_moments_m5;
+    if (!(t.volume_m3 > 0.0) || !(I.x > 0.0 && I.y > 0.0 && I.z > 0.0))
+      return R::failure(who + "needs a positive volume and principal moments (use make_clump_template)");
+  }
+  // Member radii of every template count as radii that may appear (time step, cut-offs).
+  double member_min_m = 0.0, member_max_m = 0.0;
+  for (const auto& t : settings.clump_templates)
+    for (const auto& m : t.members) {
+      member_min_m = member_min_m > 0.0 ? std::min(member_min_m, m.radius_m) : m.radius_m;
+      member_max_m = std::max(member_max_m, m.radius_m);
+    }
+  double mesh_cell_m = 2.0 * member_max_m;
   for (const auto& p : settings.particles) mesh_cell_m = std::max(mesh_cell_m, 2.0 * p.radius_m);
   mesh_cell_m = std::max({mesh_cell_m, 2.0 * settings.expected_max_radius_m, 0.004});
   for (std::size_t m = 0; m < settings.meshes.size(); ++m) {
@@ -106,7 +138,8 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   sim.threads_ = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
   double r_min = settings.expected_min_radius_m;
-  double r_max = settings.expected_max_radius_m;
+  double r_max = std::max(settings.expected_max_radius_m, member_max_m);
+  if (member_min_m > 0.0) r_min = r_min > 0.0 ? std::min(r_min, member_min_m) : member_min_m;
   for (const auto& p : settings.particles) {
     if (auto e = sim.check_particle(p)) return R::failure(*e);
     r_min = r_min > 0.0 ? std::min(r_min, p.radius_m) : p.radius_m;
@@ -144,6 +177,9 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     sim.particles_.push_back(p, rho, sim.next_id_++);
   }
   sim.settings_.particles.clear();  // the store owns them now
+  sim.index_particles();
+  sim.settings_.clumps.clear();
+  if (auto e = sim.add_clumps(settings.clumps)) return R::failure(*e);
   return sim;
 }
 
@@ -155,6 +191,7 @@ ErrorText Simulation::add_particles(std::span<const ParticleSpec> specs) {
       max_radius_m_ = s.radius_m;
       if (!(settings_.skin_m > 0.0)) skin_m_ = std::max(skin_m_, 0.5 * max_radius_m_);
     }
+    index_of_id_.push_back(std::uint32_t(particles_.size()));
     particles_.push_back(s, materials_.material(s.material).density_kg_m3, next_id_++);
     reference_position_.push_back(s.position_m);
   }
@@ -244,6 +281,7 @@ void Simulation::rebuild() {
   active_threads_ = int(std::clamp<std::size_t>(particles_.size() / per_thread, 1,
                                                 std::size_t(threads_)));
   neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
+  index_particles();
   history_.import_keyed(keyed, neighbors_, particles_, next_id_);
   reference_position_ = particles_.position;
   find_face_candidates();
@@ -313,21 +351,45 @@ void Simulation::step() {
   ParticleStore& p = particles_;
   const long long n = (long long)p.size();
   double max_d2 = 0.0;
+  const bool clumps = bodies_.size() > 0;
+  if (!clumps) {
 #pragma omp parallel for schedule(static) num_threads(active_threads_) reduction(max : max_d2)
-  for (long long i = 0; i < n; ++i) {
-    p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
-    p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
-    p.position[i] += dt * p.velocity[i];
-    max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+    for (long long i = 0; i < n; ++i) {
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+      p.position[i] += dt * p.velocity[i];
+      max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+    }
+  } else {
+    // The same for free spheres; members are placed by their bodies.
+#pragma omp parallel for schedule(static) num_threads(active_threads_) reduction(max : max_d2)
+    for (long long i = 0; i < n; ++i) {
+      if (p.body[i] >= 0) continue;
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+      p.position[i] += dt * p.velocity[i];
+      max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+    }
+    max_d2 = std::max(max_d2, kick_drift_bodies(h, dt));
   }
   if (!mesh_motion_.empty()) advance_mesh_motions(time_s(), dt);
   ++step_count_;
   if (rebuild_requested_ || 4.0 * max_d2 > skin_m_ * skin_m_) rebuild();
   compute_forces(dt);
+  if (!clumps) {
 #pragma omp parallel for schedule(static) num_threads(active_threads_)
-  for (long long i = 0; i < n; ++i) {
-    p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
-    p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    for (long long i = 0; i < n; ++i) {
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(active_threads_)
+    for (long long i = 0; i < n; ++i) {
+      if (p.body[i] >= 0) continue;
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    }
+    kick_bodies(h);
   }
   forces_valid_ = true;
 }
@@ -341,8 +403,9 @@ std::vector<KeyedContact> Simulation::keyed_contacts() const {
 }
 
 void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count,
-                               std::vector<KeyedContact> contacts) {
+                               std::vector<KeyedContact> contacts, BodyStore bodies) {
   particles_ = std::move(particles);
+  bodies_ = std::move(bodies);
   step_count_ = step_count;
   next_id_ = 0;
   for (auto id : particles_.id) next_id_ = std::max(next_id_, id + 1);
@@ -354,7 +417,8 @@ void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count
 }
 
 std::size_t Simulation::memory_bytes() const {
-  return particles_.memory_bytes() + neighbors_.memory_bytes() +
+  return particles_.memory_bytes() + bodies_.memory_bytes() + index_of_id_.capacity() * 4 +
+         neighbors_.memory_bytes() +
          history_.states().capacity() * (sizeof(ContactState) + 1) +
          reference_position_.capacity() * sizeof(Vec3) + order_.capacity() * 4 +
          (spill_force_.capacity() + spill_torque_.capacity()) * sizeof(Vec3);

@@ -10,9 +10,17 @@ EnergyReport Simulation::energies() const {
   const ParticleStore& p = particles_;
   const Vec3 g = settings_.gravity_m_s2;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] >= 0) continue;  // clump members: counted with their body
     e.translational_j += 0.5 * p.mass[i] * norm2(p.velocity[i]);
     e.rotational_j += 0.5 / p.inv_inertia[i] * norm2(p.omega[i]);
     e.gravitational_j -= p.mass[i] * dot(g, p.position[i]);
+  }
+  const BodyStore& b = bodies_;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    e.translational_j += 0.5 * b.mass[k] * norm2(b.velocity[k]);
+    const Vec3 pi = b.body_momentum[k], inertia = b.principal_inertia[k];
+    e.rotational_j += 0.5 * (pi.x * pi.x / inertia.x + pi.y * pi.y / inertia.y + pi.z * pi.z / inertia.z);
+    e.gravitational_j -= b.mass[k] * dot(g, b.position[k]);
   }
   if (settings_.models.normal == NormalModel::none) return e;
   // Hertz potential: integral of (4/3) E* sqrt(R*) d^{3/2} = (8/15) E* sqrt(R*) d^{5/2}.

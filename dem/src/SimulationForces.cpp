@@ -376,6 +376,7 @@ void Simulation::compute_forces(double history_dt_s) {
     }
     ++triangle_force_evaluations_;
   }
+  if (bodies_.size() > 0) reduce_body_forces();
 }
 
 }  // namespace plowshare::dem

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "DemTestSupport.h"
+#include "dem/ClumpInsertion.h"
 #include "dem/RandomFill.h"
 
 namespace plowshare::dem {
@@ -55,6 +56,49 @@ TEST(Determinism, SameThreadCountGivesBitwiseIdenticalRuns) {
     EXPECT_TRUE(bitwise_equal(a.particles().position, b.particles().position)) << threads;
     EXPECT_TRUE(bitwise_equal(a.particles().omega, b.particles().omega)) << threads;
   }
+}
+
+// The shaken box with 40 corn-starch clumps among the spheres.
+SimulationSettings shaken_box_with_clumps(int threads) {
+  SimulationSettings s = shaken_box(threads);
+  s.particles.resize(150);
+  s.clump_templates = {corn_starch_clump(2.4e-3).value()};
+  RandomFillSettings f;
+  f.region.min_m = {0, 0, 0.02};
+  f.region.max_m = {0.012, 0.012, 0.03};
+  f.target_count = 40;
+  f.seed = 3;
+  f.velocity_m_s = {0.1, -0.2, -0.3};
+  ClumpSpec proto;
+  std::vector<ParticleSpec> lower;
+  for (const auto& p : s.particles)
+    if (p.position_m.z < 0.02 - p.radius_m) lower.push_back(p);
+  s.particles = lower;
+  s.clumps = random_clump_fill(f, s.clump_templates[0], proto).value();
+  return s;
+}
+
+TEST(Determinism, ClumpsGiveBitwiseIdenticalRunsForAThreadCount) {
+  for (int threads : {1, 2}) {
+    Simulation a = test::make_simulation(shaken_box_with_clumps(threads));
+    Simulation b = test::make_simulation(shaken_box_with_clumps(threads));
+    a.run_steps(3000);
+    b.run_steps(3000);
+    ASSERT_GT(a.neighbour_rebuilds(), 2u);
+    ASSERT_EQ(a.active_threads(), threads);
+    EXPECT_TRUE(bitwise_equal(a.bodies().position, b.bodies().position)) << threads;
+    EXPECT_TRUE(bitwise_equal(a.bodies().body_momentum, b.bodies().body_momentum)) << threads;
+    EXPECT_TRUE(bitwise_equal(a.particles().position, b.particles().position)) << threads;
+  }
+  Simulation one = test::make_simulation(shaken_box_with_clumps(1));
+  Simulation two = test::make_simulation(shaken_box_with_clumps(2));
+  one.run_steps(200);
+  two.run_steps(200);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < one.bodies().size(); ++k)
+    worst = std::max(worst, norm(one.bodies().position[k] - two.bodies().position[k]));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(one.particle_contacts(), 0u);
 }
 
 TEST(Determinism, ThreadCountChangesOnlyRoundOff) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "DemTestSupport.h"
+#include "dem/ClumpInsertion.h"
 #include "dem/InflowSource.h"
 #include "dem/RandomFill.h"
 
@@ -66,6 +67,44 @@ TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
   const auto wa = by_id(original.particles(), original.particles().omega);
   const auto wb = by_id(restarted.particles(), restarted.particles().omega);
   EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(Vec3)), 0);
+  std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, RestartWithClumpsContinuesBitwiseIdentically) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_clumps_test.bin";
+  auto settings = [] {
+    SimulationSettings s = churning_box();
+    s.particles.resize(60);
+    s.clump_templates = {corn_starch_clump(2.4e-3).value()};
+    RandomFillSettings f;
+    f.region.shape = Region::Shape::cylinder;
+    f.region.axis_start_m = {0, 0, 0};
+    f.region.axis_direction = {0, 1, 0};
+    f.region.radius_m = 0.01;
+    f.region.length_m = 0.01;
+    f.target_count = 25;
+    f.seed = 8;
+    ClumpSpec proto;
+    s.clumps = random_clump_fill(f, s.clump_templates[0], proto, s.particles).value();
+    return s;
+  };
+  Simulation original = test::make_simulation(settings());
+  original.run_steps(3000);
+  ASSERT_FALSE(write_checkpoint(original, path.string()).has_value());
+  original.run_steps(3000);
+  Simulation restarted = test::make_simulation(settings());
+  ASSERT_FALSE(read_checkpoint(path.string(), restarted).has_value());
+  restarted.run_steps(3000);
+  ASSERT_GT(original.particle_contacts(), 10u);
+  const BodyStore& a = original.bodies();
+  const BodyStore& b = restarted.bodies();
+  ASSERT_EQ(a.size(), 25u);
+  EXPECT_EQ(std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.orientation.data(), b.orientation.data(), a.size() * sizeof(Quaternion)), 0);
+  EXPECT_EQ(std::memcmp(a.body_momentum.data(), b.body_momentum.data(), a.size() * sizeof(Vec3)), 0);
+  const auto pa = by_id(original.particles(), original.particles().position);
+  const auto pb = by_id(restarted.particles(), restarted.particles().position);
+  EXPECT_EQ(std::memcmp(pa.data(), pb.data(), pa.size() * sizeof(Vec3)), 0);
   std::filesystem::remove(path);
 }
 

@@ -154,3 +154,48 @@ TEST(Hdf5Output, InterruptedRunLeavesAReadableFile) {
 
 }  // namespace
 }  // namespace plowshare::dem
+
+namespace plowshare::dem {
+namespace {
+
+TEST(Hdf5Output, WritesClumpBodiesAndTemplates) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_clump_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "clumps.h5").string();
+  SimulationSettings s;
+  s.materials = {test::test_material()};
+  s.walls = {test::floor_plane()};
+  s.clump_templates = {corn_starch_clump(3e-3).value()};
+  ClumpSpec c;
+  c.position_m = {0, 0, 0.004};
+  c.orientation = Quaternion::about({0, 0, 1}, 0.5);
+  c.velocity_m_s = {0.1, 0, 0};
+  s.clumps = {c};
+  c.position_m = {0.01, 0, 0.004};
+  s.clumps.push_back(c);
+  s.particles = {test::sphere({-0.01, 0, 0.002}, 1e-3)};
+  s.time_step_s = 1e-5;
+  Simulation sim = test::make_simulation(s);
+  auto out = Hdf5Output::create({path, 4});
+  ASSERT_TRUE(out.ok()) << out.error();
+  auto run = RunController::create({0.002, 0.001, 0.001, 0.0, ""}).value();
+  run.add_observer(out.value().get());
+  ASSERT_FALSE(run.run(sim).has_value());
+  out.value().reset();
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const auto q = read_doubles(f, "/final/clumps/orientation");
+  ASSERT_EQ(q.size(), 8u);
+  EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-12);
+  const auto x = read_doubles(f, "/final/clumps/position");
+  ASSERT_EQ(x.size(), 6u);
+  EXPECT_NEAR(x[0], sim.bodies().position[0].x, 1e-15);
+  EXPECT_EQ(read_doubles(f, "/clump_templates/0/member_radius").size(), 11u);
+  EXPECT_EQ(read_doubles(f, "/final/position").size(), 3u * 23);  // members as spheres
+  EXPECT_EQ(read_unit(f, "/final/clumps/velocity"), "m/s");
+  H5Fclose(f);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

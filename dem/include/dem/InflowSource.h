@@ -20,6 +20,9 @@ struct InflowSettings {
   double end_time_s = 1e300;
   std::uint64_t seed = 1;
   unsigned check_every_steps = 50;
+  // >= 0: insert clumps of this template of the simulation (random orientations, placed as
+  // their bounding spheres; the radii above are then ignored) instead of spheres.
+  int clump_template = -1;
 
   ErrorText validate() const;
 };

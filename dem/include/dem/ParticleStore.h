@@ -54,6 +54,10 @@ struct ParticleStore {
   std::vector<std::uint32_t> material;
   std::vector<std::uint32_t> family;
   std::vector<std::uint32_t> id;
+  // Index of the clump body the sphere belongs to (BodyStore), or -1 for a free sphere. A
+  // member's mass field holds the body's mass (so every contact's m* uses body masses); its
+  // motion is set from the body, never integrated on its own.
+  std::vector<std::int32_t> body;
   std::vector<WallContactSlot> wall_slots;  // kWallSlots per particle
   // Bit k set while wall slot k holds a contact: lets the hot loop skip free slots unread.
   std::vector<std::uint8_t> wall_slot_mask;
@@ -61,6 +65,9 @@ struct ParticleStore {
 
   std::size_t size() const { return position.size(); }
   void push_back(const ParticleSpec& spec, double density_kg_m3, std::uint32_t new_id);
+  // A clump member: body index and the body's mass.
+  void push_back_member(const ParticleSpec& spec, std::int32_t body_index, double body_mass_kg,
+                        std::uint32_t new_id);
   // Reorders every field: new index k takes the particle at old index order[k].
   void permute(const std::vector<std::uint32_t>& order);
   std::size_t memory_bytes() const;

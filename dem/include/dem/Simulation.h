@@ -42,6 +42,8 @@ class Simulation {
   // Validated append (no overlap check: samplers place them apart); the list is rebuilt at
   // the next step.
   ErrorText add_particles(std::span<const ParticleSpec> specs);
+  // Validated append of rigid clumps (templates from the settings); no overlap check.
+  ErrorText add_clumps(std::span<const ClumpSpec> specs);
   void step();
   void run_steps(std::uint64_t n);
 
@@ -56,6 +58,10 @@ class Simulation {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   const ParticleStore& particles() const { return particles_; }
+  const BodyStore& bodies() const { return bodies_; }
+  const std::vector<ClumpTemplate>& clump_templates() const { return settings_.clump_templates; }
+  // Index in particles() of the particle with this id (valid until the next step).
+  std::uint32_t particle_index(std::uint32_t id) const { return index_of_id_.at(id); }
   // For tests and set-up code: changes invalidate the forces, recomputed before the next step.
   ParticleStore& mutable_particles();
   const MaterialTable& materials() const { return materials_; }
@@ -94,7 +100,7 @@ class Simulation {
   // Checkpoint support: the complete dynamic state, independent of the internal order.
   std::vector<KeyedContact> keyed_contacts() const;
   void restore_state(ParticleStore particles, std::uint64_t step_count,
-                     std::vector<KeyedContact> contacts);
+                     std::vector<KeyedContact> contacts, BodyStore bodies = {});
   // Re-sorts and rebuilds at once. A checkpoint is written right after this call and a
   // restart rebuilds on load, so both continue from the same order and the same list, which
   // keeps them bitwise identical.
@@ -110,10 +116,20 @@ class Simulation {
   void evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force, Vec3* mesh_torque,
                        Vec3* mesh_force_torque, unsigned* mesh_count, std::size_t& overflow);
   ErrorText check_particle(const ParticleSpec& s) const;
+  ErrorText check_clump(const ClumpSpec& s) const;
+  // Clump bodies (SimulationClumps.cpp): half kick and drift of the bodies with their members
+  // placed after it (returns the largest squared member displacement since the last rebuild),
+  // the second half kick, and the reduction of member forces to the bodies.
+  double kick_drift_bodies(double half_dt_s, double dt_s);
+  void kick_bodies(double half_dt_s);
+  void reduce_body_forces();
+  void index_particles();
 
   SimulationSettings settings_;
   MaterialTable materials_;
   ParticleStore particles_;
+  BodyStore bodies_;
+  std::vector<std::uint32_t> index_of_id_;  // particle id -> index in particles_
   NeighborList neighbors_;
   ContactHistoryStore history_;
   std::vector<WallFace> faces_;

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "dem/BodyStore.h"
+#include "dem/ClumpTemplate.h"
 #include "dem/ContactModelSettings.h"
 #include "dem/Material.h"
 #include "dem/MeshWall.h"
@@ -20,6 +22,10 @@ struct SimulationSettings {
   std::vector<WallSettings> walls;
   std::vector<MeshWallSettings> meshes;  // triangle-mesh walls; wall_pairs give their coefficients
   std::vector<ParticleSpec> particles;
+  // Rigid clumps: templates (make_clump_template, corn_starch_clump) and the clumps placed at
+  // the start; more can be added with Simulation::add_clumps.
+  std::vector<ClumpTemplate> clump_templates;
+  std::vector<ClumpSpec> clumps;
   Vec3 gravity_m_s2{0.0, 0.0, -9.81};
   double time_step_s = 0.0;             // 0: use the recommended step
   double max_impact_speed_m_s = 1.0;    // for the Hertz-time criterion of the step
