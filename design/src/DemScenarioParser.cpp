@@ -57,7 +57,7 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
   c.file = file;
   const DemScenarioTable root(doc, file, "");
   root.allow_only({"simulation", "models", "material", "particle_pair", "wall_pair", "template",
-                   "particle", "insert", "wall", "mesh", "output"});
+                   "clump_template", "particle", "clump", "insert", "wall", "mesh", "output"});
   auto sim = root.table("simulation");
   if (!sim) root.fail("simulation", "missing required table [simulation]");
   parse_simulation(*sim, s);
@@ -134,6 +134,11 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
     c.templates[name] = tp;
   });
 
+  for_each_table(root, doc, "clump_template",
+                 [&](const DemScenarioTable& t, std::size_t) { parse_clump_template(c, t, s); });
+  for_each_table(root, doc, "clump",
+                 [&](const DemScenarioTable& t, std::size_t) { parse_clump(c, t, s); });
+
   std::vector<DemScenarioTable> particle_tables;
   for_each_table(root, doc, "particle", [&](const DemScenarioTable& t, std::size_t) {
     t.allow_only({"template", "position_m", "velocity_m_s", "angular_velocity_rad_s", "family"});
@@ -162,8 +167,9 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
     parse_insert(c, t, s, i);
   });
   if (s.simulation.particles.empty() && s.lattice_fills.empty() && s.random_fills.empty() &&
-      s.inflows.empty())
-    root.fail("particle", "the scenario has no particles: add [[particle]] or [[insert]]");
+      s.inflows.empty() && s.simulation.clumps.empty() && s.clump_lattice_fills.empty() &&
+      s.clump_random_fills.empty())
+    root.fail("particle", "the scenario has no particles: add [[particle]], [[clump]] or [[insert]]");
 
   // Radii that may appear later, for the time step and the neighbour cut-off.
   for (const auto& [name, tp] : c.templates) {

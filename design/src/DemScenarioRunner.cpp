@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "dem/Checkpoint.h"
+#include "dem/ClumpInsertion.h"
 #include "dem/Hdf5Output.h"
 #include "dem/Simulation.h"
 #include "design/DemScenario.h"
@@ -36,14 +37,34 @@ int run_dem_scenario_file(const std::string& scenario_path, const std::string& o
         settings.particles.push_back(p);
       }
     }
+    for (const auto& fill : scenario.clump_lattice_fills) {
+      const auto& t = settings.clump_templates[fill.prototype.template_index];
+      auto placed = dem::clump_lattice(fill.region, t, fill.prototype, fill.spacing_m, fill.seed);
+      settings.clumps.insert(settings.clumps.end(), placed.begin(), placed.end());
+    }
+    // Later fills avoid the spheres and the clumps' bounding spheres placed so far.
+    auto occupied = [&] {
+      auto o = dem::bounding_spheres(settings.clumps, settings.clump_templates);
+      o.insert(o.end(), settings.particles.begin(), settings.particles.end());
+      return o;
+    };
     for (std::size_t k = 0; k < scenario.random_fills.size(); ++k) {
-      auto placed = dem::random_fill(scenario.random_fills[k], settings.particles);
+      auto placed = dem::random_fill(scenario.random_fills[k], occupied());
       if (!placed) {
         log << scenario.random_fill_locations[k] << ": " << placed.error() << "\n";
         return 2;
       }
       settings.particles.insert(settings.particles.end(), placed.value().begin(),
                                 placed.value().end());
+    }
+    for (const auto& fill : scenario.clump_random_fills) {
+      const auto& t = settings.clump_templates[fill.prototype.template_index];
+      auto placed = dem::random_clump_fill(fill.fill, t, fill.prototype, occupied());
+      if (!placed) {
+        log << fill.location << ": " << placed.error() << "\n";
+        return 2;
+      }
+      settings.clumps.insert(settings.clumps.end(), placed.value().begin(), placed.value().end());
     }
   }
   auto created = dem::Simulation::create(settings);
@@ -79,7 +100,7 @@ int run_dem_scenario_file(const std::string& scenario_path, const std::string& o
     return 1;
   }
   run.value().add_observer(output.value().get());
-  log << "dem: " << sim.particles().size() << " particles, dt " << sim.time_step_s()
+  log << "dem: " << sim.particles().size() << " particles (" << sim.bodies().size() << " clumps), dt " << sim.time_step_s()
       << " s, until t = " << scenario.schedule.end_time_s << " s, " << sim.threads()
       << " threads at most -> " << scenario.output_path << "\n";
   const auto t0 = std::chrono::steady_clock::now();

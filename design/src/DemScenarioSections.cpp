@@ -222,6 +222,11 @@ void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s) {
 }
 
 void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index) {
+  if (t.has("clump_template")) {
+    if (t.has("template")) t.fail("clump_template", "give either template or clump_template");
+    parse_clump_insert(c, t, s, index);
+    return;
+  }
   const std::string kind = t.string("kind");
   const std::string tname = t.string("template");
   auto it = c.templates.find(tname);

@@ -18,10 +18,16 @@ struct Template {
   double max_radius_m = 0.0;
 };
 
+struct ClumpTemplateRef {
+  unsigned index = 0;  // into DemScenario::simulation.clump_templates
+  unsigned material = 0;
+};
+
 struct Context {
   std::string file;
   std::map<std::string, unsigned> materials;
   std::map<std::string, Template> templates;
+  std::map<std::string, ClumpTemplateRef> clump_templates;
 };
 
 unsigned material_ref(const Context& c, const DemScenarioTable& t, std::string_view key);
@@ -34,5 +40,9 @@ void parse_wall(const Context& c, const DemScenarioTable& t, DemScenario& s);
 void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s);
 dem::RotationProfile parse_rotation(const DemScenarioTable& r);
 void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index);
+// [[clump_template]] and [[clump]] (DemScenarioClumps.cpp), and an [[insert]] of clumps.
+void parse_clump_template(Context& c, const DemScenarioTable& t, DemScenario& s);
+void parse_clump(const Context& c, const DemScenarioTable& t, DemScenario& s);
+void parse_clump_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index);
 
 }  // namespace plowshare::design::scenario

@@ -123,3 +123,59 @@ TEST(PouredBedSlow, ReposeAngleGrowsWithFrictionAndRollingResistance) {
 
 }  // namespace
 }  // namespace plowshare::dem
+
+#include "dem/ClumpInsertion.h"
+
+namespace plowshare::dem {
+namespace {
+
+// The paper's corn starch grain poured into a box packs far more loosely than spheres of the
+// same volume (the paper: 34 % for uncompressed corn starch). Same material (friction 0.85,
+// rolling resistance 0.2, restitution 0.3), same number of bodies, same pour.
+double poured_solid_fraction(bool clumps, std::size_t count) {
+  const ClumpTemplate grain = corn_starch_clump(4e-3).value();
+  const double r_eq = std::cbrt(3.0 * grain.volume_m3 / (4.0 * std::numbers::pi));
+  SimulationSettings s;
+  Material starch = test_material(0.3, 0.85, 0.2, 2e6);
+  starch.density_kg_m3 = 1450.0;
+  s.materials = {starch};
+  s.time_step_s = 1e-5;
+  s.threads = 2;
+  const double w = 0.024;
+  s.walls = {test::box_wall({0, 0, 0}, {w, w, 0.3}, true)};
+  RandomFillSettings f;
+  f.region.min_m = {0, 0, 0};
+  f.region.max_m = {w, w, 0.12};
+  f.target_count = count;
+  f.seed = 21;
+  if (clumps) {
+    s.clump_templates = {grain};
+    s.clumps = random_clump_fill(f, grain, ClumpSpec{}).value();
+  } else {
+    f.min_radius_m = f.max_radius_m = r_eq;
+    s.particles = random_fill(f).value();
+  }
+  Simulation sim = test::make_simulation(s);
+  sim.run_steps(30000);
+  double top = 0.0;
+  for (const auto& x : sim.particles().position) top = std::max(top, x.z);
+  const double m = 2.0 * grain.bounding_radius_m;  // clear of walls and the free surface
+  EXPECT_GT(top - 2 * m, 2 * m);
+  // Settled: the mean speed is far below the 1.5 m/s of the fall.
+  const EnergyReport e = sim.energies();
+  const double mass = double(count) * grain.mass_kg(starch.density_kg_m3);
+  EXPECT_LT(std::sqrt(2.0 * e.translational_j / mass), 0.02);
+  // Union volume: a sample point counts once however many member spheres cover it.
+  return solid_fraction(sim.particles(), {m, m, m}, {w - m, w - m, top - 1.5 * m});
+}
+
+TEST(PouredBedSlow, CornStarchGrainsPackMoreLooselyThanEqualVolumeSpheres) {
+  const double spheres = poured_solid_fraction(false, 500);
+  const double grains = poured_solid_fraction(true, 500);
+  std::printf("poured solid fraction: spheres %.4f, corn starch grains %.4f\n", spheres, grains);
+  EXPECT_LT(grains, spheres - 0.05);
+  EXPECT_GT(grains, 0.2);
+}
+
+}  // namespace
+}  // namespace plowshare::dem

@@ -19,6 +19,20 @@ struct DemLatticeFill {
   dem::ParticleSpec particle;  // radius, material, velocity
 };
 
+// Clump fills resolved from [[insert]] with a clump_template: the prototype carries the
+// template index, material, family and velocity; orientations are drawn from the seed.
+struct DemClumpLatticeFill {
+  dem::Region region;
+  double spacing_m = 0.0;  // 0: twice the template's bounding radius
+  dem::ClumpSpec prototype;
+  std::uint64_t seed = 1;
+};
+struct DemClumpRandomFill {
+  dem::RandomFillSettings fill;  // region, count or mass, density, gap, seed, velocity
+  dem::ClumpSpec prototype;
+  std::string location;          // "file:line: insert[i]" for run-time errors
+};
+
 // Everything a DEM scenario file says, in engine terms.
 struct DemScenario {
   dem::SimulationSettings simulation;  // explicit particles included
@@ -26,6 +40,8 @@ struct DemScenario {
   std::vector<dem::RandomFillSettings> random_fills;
   std::vector<std::string> random_fill_locations;  // "file:line: insert[i]" for run-time errors
   std::vector<dem::InflowSettings> inflows;
+  std::vector<DemClumpLatticeFill> clump_lattice_fills;
+  std::vector<DemClumpRandomFill> clump_random_fills;
   dem::RunSchedule schedule;
   std::string output_path;
   unsigned flush_every_samples = 50;
