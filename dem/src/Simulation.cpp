@@ -18,6 +18,21 @@ ErrorText Simulation::check_particle(const ParticleSpec& s) const {
   return std::nullopt;
 }
 
+ErrorText Simulation::check_clump(const ClumpSpec& s) const {
+  if (s.template_index >= settings_.clump_templates.size())
+    return "clump template index " + std::to_string(s.template_index) + " out of range (" +
+           std::to_string(settings_.clump_templates.size()) + " templates)";
+  if (s.material >= materials_.size()) return "clump material index out of range";
+  const Vec3 v[3] = {s.position_m, s.velocity_m_s, s.omega_rad_s};
+  for (const auto& x : v)
+    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
+      return "clump position, velocity and angular velocity must be finite";
+  const Quaternion& q = s.orientation;
+  const double qn = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
+  if (!(qn > 0.0) || !std::isfinite(qn)) return "clump orientation quaternion must be finite and non-zero";
+  return std::nullopt;
+}
+
 Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   using R = Result<Simulation>;
   if (auto e = settings.models.validate()) return R::failure(*e);
@@ -41,7 +56,24 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     auto faces = make_faces(ws, std::uint32_t(w));
     sim.faces_.insert(sim.faces_.end(), faces.begin(), faces.end());
   }
-  double mesh_cell_m = 0.0;
+  for (std::size_t k = 0; k < settings.clump_templates.size(); ++k) {
+    const ClumpTemplate& t = settings.clump_templates[k];
+    const std::string who = "clump template " + std::to_string(k) + " '" + t.name + "': ";
+    if (t.members.empty()) return R::failure(who + "has no member spheres");
+    for (const auto& m : t.members)
+      if (!(m.radius_m > 0.0) || !std::isfinite(m.radius_m)) return R::failure(who + "member radius must be > 0");
+    const Vec3 I = t.principal_moments_m5;
+    if (!(t.volume_m3 > 0.0) || !(I.x > 0.0 && I.y > 0.0 && I.z > 0.0))
+      return R::failure(who + "needs a positive volume and principal moments (use make_clump_template)");
+  }
+  // Member radii of every template count as radii that may appear (time step, cut-offs).
+  double member_min_m = 0.0, member_max_m = 0.0;
+  for (const auto& t : settings.clump_templates)
+    for (const auto& m : t.members) {
+      member_min_m = member_min_m > 0.0 ? std::min(member_min_m, m.radius_m) : m.radius_m;
+      member_max_m = std::max(member_max_m, m.radius_m);
+    }
+  double mesh_cell_m = 2.0 * member_max_m;
   for (const auto& p : settings.particles) mesh_cell_m = std::max(mesh_cell_m, 2.0 * p.radius_m);
   mesh_cell_m = std::max({mesh_cell_m, 2.0 * settings.expected_max_radius_m, 0.004});
   for (std::size_t m = 0; m < settings.meshes.size(); ++m) {
@@ -54,6 +86,31 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     }
     auto geometry = MeshWallGeometry::create(ms, mesh_cell_m);
     if (!geometry) return R::failure(geometry.error());
+    std::optional<RigidMotion> motion;
+    Vec3 servo_direction{};
+    if (!ms.motion.empty()) {
+      auto created = RigidMotion::create(ms.motion);
+      if (!created) return R::failure("mesh wall '" + ms.name + "': " + created.error());
+      motion = std::move(created).value();
+      // The torque is reported about the first rotation axis, if any.
+      for (const auto& ph : motion->phases()) {
+        if (ph.kind == MotionPhase::Kind::rotation) {
+          ms.torque_reference_m = ph.axis_point_m;
+          break;
+        }
+      }
+      for (const auto& ph : motion->phases()) {
+        if (ph.kind == MotionPhase::Kind::servo) {
+          servo_direction = ph.direction;
+          break;
+        }
+      }
+      // A run that starts late finds the mesh where its phases have brought it (a servo
+      // phase before the start would see no load: start servo phases at or after it).
+      if (settings.start_time_s > 0.0) motion->advance(0.0, settings.start_time_s, 0.0);
+    }
+    sim.mesh_motion_.push_back(std::move(motion));
+    sim.mesh_servo_direction_.push_back(servo_direction);
     sim.meshes_.push_back(std::move(geometry.value()));
     sim.triangle_force_sum_.emplace_back(ms.triangles.size(), Vec3{});
     sim.settings_.meshes[m] = ms;
@@ -62,7 +119,15 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   sim.mesh_loads_.assign(n_meshes, {});
   sim.mesh_rotation_.assign(n_meshes, {});
   sim.mesh_omega_.assign(n_meshes, {});
-  sim.mesh_origin_.assign(n_meshes, {});
+  sim.mesh_linear_velocity_.assign(n_meshes, {});
+  sim.mesh_rest_centre_.assign(n_meshes, {});
+  sim.mesh_world_centre_.assign(n_meshes, {});
+  sim.mesh_moving_.assign(n_meshes, 0);
+  sim.mesh_translating_.assign(n_meshes, 0);
+  for (std::size_t m = 0; m < n_meshes; ++m) {
+    sim.mesh_moving_[m] = sim.settings_.meshes[m].moves();
+    sim.mesh_translating_[m] = sim.mesh_motion_[m].has_value();
+  }
   sim.mesh_reference_.assign(n_meshes, {});
   for (std::size_t m = 0; m < n_meshes; ++m) sim.mesh_reference_[m] = sim.settings_.meshes[m].torque_reference_m;
   sim.wall_enabled_.assign(settings.walls.size(), true);
@@ -73,7 +138,8 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   sim.threads_ = settings.threads > 0 ? settings.threads : omp_get_max_threads();
 
   double r_min = settings.expected_min_radius_m;
-  double r_max = settings.expected_max_radius_m;
+  double r_max = std::max(settings.expected_max_radius_m, member_max_m);
+  if (member_min_m > 0.0) r_min = r_min > 0.0 ? std::min(r_min, member_min_m) : member_min_m;
   for (const auto& p : settings.particles) {
     if (auto e = sim.check_particle(p)) return R::failure(*e);
     r_min = r_min > 0.0 ? std::min(r_min, p.radius_m) : p.radius_m;
@@ -124,6 +190,9 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     sim.particles_.push_back(p, rho, sim.next_id_++);
   }
   sim.settings_.particles.clear();  // the store owns them now
+  sim.index_particles();
+  sim.settings_.clumps.clear();
+  if (auto e = sim.add_clumps(settings.clumps)) return R::failure(*e);
   return sim;
 }
 
@@ -135,6 +204,7 @@ ErrorText Simulation::add_particles(std::span<const ParticleSpec> specs) {
       max_radius_m_ = s.radius_m;
       if (!(settings_.skin_m > 0.0)) skin_m_ = std::max(skin_m_, 0.5 * max_radius_m_);
     }
+    index_of_id_.push_back(std::uint32_t(particles_.size()));
     particles_.push_back(s, materials_.material(s.material).density_kg_m3, next_id_++);
     reference_position_.push_back(s.position_m);
   }
@@ -157,8 +227,38 @@ void Simulation::set_wall_enabled(std::size_t wall, bool enabled) {
 }
 
 double Simulation::mesh_angle_rad(std::size_t mesh) const {
+  if (const RigidMotion* m = mesh_motion(mesh)) return m->rotation_angle_rad(time_s());
   const auto& r = settings_.meshes.at(mesh).rotation;
   return r ? r->angle_rad(time_s()) : 0.0;
+}
+
+const RigidMotion* Simulation::mesh_motion(std::size_t mesh) const {
+  const auto& m = mesh_motion_.at(mesh);
+  return m ? &*m : nullptr;
+}
+
+std::vector<MeshMotionState> Simulation::mesh_motion_states() const {
+  std::vector<MeshMotionState> out(mesh_motion_.size());
+  for (std::size_t m = 0; m < mesh_motion_.size(); ++m)
+    if (mesh_motion_[m]) out[m] = {mesh_motion_[m]->pose(), mesh_motion_[m]->servo_speed_m_s()};
+  return out;
+}
+
+void Simulation::restore_mesh_motion(const std::vector<MeshMotionState>& states,
+                                     const std::vector<WallLoad>& loads) {
+  for (std::size_t m = 0; m < mesh_motion_.size() && m < states.size(); ++m)
+    if (mesh_motion_[m]) mesh_motion_[m]->restore(states[m].pose, states[m].servo_speed_m_s);
+  if (loads.size() == mesh_loads_.size()) mesh_loads_ = loads;
+}
+
+void Simulation::advance_mesh_motions(double t_s, double dt_s) {
+  for (std::size_t m = 0; m < mesh_motion_.size(); ++m) {
+    if (!mesh_motion_[m]) continue;
+    // The servo reads the particles' reaction along its push direction from the last
+    // evaluation (what a load cell on the lid shows).
+    const double measured = -dot(mesh_loads_[m].force_n, mesh_servo_direction_[m]);
+    mesh_motion_[m]->advance(t_s, dt_s, measured);
+  }
 }
 
 void Simulation::reset_triangle_forces() {
@@ -194,6 +294,7 @@ void Simulation::rebuild() {
   active_threads_ = int(std::clamp<std::size_t>(particles_.size() / per_thread, 1,
                                                 std::size_t(threads_)));
   neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
+  index_particles();
   history_.import_keyed(keyed, neighbors_, particles_, next_id_);
   reference_position_ = particles_.position;
   find_face_candidates();
@@ -263,20 +364,45 @@ void Simulation::step() {
   ParticleStore& p = particles_;
   const long long n = (long long)p.size();
   double max_d2 = 0.0;
+  const bool clumps = bodies_.size() > 0;
+  if (!clumps) {
 #pragma omp parallel for schedule(static) num_threads(active_threads_) reduction(max : max_d2)
-  for (long long i = 0; i < n; ++i) {
-    p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
-    p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
-    p.position[i] += dt * p.velocity[i];
-    max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+    for (long long i = 0; i < n; ++i) {
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+      p.position[i] += dt * p.velocity[i];
+      max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+    }
+  } else {
+    // The same for free spheres; members are placed by their bodies.
+#pragma omp parallel for schedule(static) num_threads(active_threads_) reduction(max : max_d2)
+    for (long long i = 0; i < n; ++i) {
+      if (p.body[i] >= 0) continue;
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+      p.position[i] += dt * p.velocity[i];
+      max_d2 = std::max(max_d2, norm2(p.position[i] - reference_position_[i]));
+    }
+    max_d2 = std::max(max_d2, kick_drift_bodies(h, dt));
   }
+  if (!mesh_motion_.empty()) advance_mesh_motions(time_s(), dt);
   ++step_count_;
   if (rebuild_requested_ || 4.0 * max_d2 > skin_m_ * skin_m_) rebuild();
   compute_forces(dt);
+  if (!clumps) {
 #pragma omp parallel for schedule(static) num_threads(active_threads_)
-  for (long long i = 0; i < n; ++i) {
-    p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
-    p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    for (long long i = 0; i < n; ++i) {
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    }
+  } else {
+#pragma omp parallel for schedule(static) num_threads(active_threads_)
+    for (long long i = 0; i < n; ++i) {
+      if (p.body[i] >= 0) continue;
+      p.velocity[i] += h * (p.force[i] * p.inv_mass[i] + g);
+      p.omega[i] += (h * p.inv_inertia[i]) * p.torque[i];
+    }
+    kick_bodies(h);
   }
   forces_valid_ = true;
 }
@@ -290,8 +416,9 @@ std::vector<KeyedContact> Simulation::keyed_contacts() const {
 }
 
 void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count,
-                               std::vector<KeyedContact> contacts) {
+                               std::vector<KeyedContact> contacts, BodyStore bodies) {
   particles_ = std::move(particles);
+  bodies_ = std::move(bodies);
   step_count_ = step_count;
   next_id_ = 0;
   for (auto id : particles_.id) next_id_ = std::max(next_id_, id + 1);
@@ -303,7 +430,8 @@ void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count
 }
 
 std::size_t Simulation::memory_bytes() const {
-  return particles_.memory_bytes() + neighbors_.memory_bytes() +
+  return particles_.memory_bytes() + bodies_.memory_bytes() + index_of_id_.capacity() * 4 +
+         neighbors_.memory_bytes() +
          history_.states().capacity() * (sizeof(ContactState) + 1) +
          reference_position_.capacity() * sizeof(Vec3) + order_.capacity() * 4 +
          (spill_force_.capacity() + spill_torque_.capacity()) * sizeof(Vec3);

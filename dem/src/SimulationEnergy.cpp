@@ -10,9 +10,17 @@ EnergyReport Simulation::energies() const {
   const ParticleStore& p = particles_;
   const Vec3 g = settings_.gravity_m_s2;
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.body[i] >= 0) continue;  // clump members: counted with their body
     e.translational_j += 0.5 * p.mass[i] * norm2(p.velocity[i]);
     e.rotational_j += 0.5 / p.inv_inertia[i] * norm2(p.omega[i]);
     e.gravitational_j -= p.mass[i] * dot(g, p.position[i]);
+  }
+  const BodyStore& b = bodies_;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    e.translational_j += 0.5 * b.mass[k] * norm2(b.velocity[k]);
+    const Vec3 pi = b.body_momentum[k], inertia = b.principal_inertia[k];
+    e.rotational_j += 0.5 * (pi.x * pi.x / inertia.x + pi.y * pi.y / inertia.y + pi.z * pi.z / inertia.z);
+    e.gravitational_j -= b.mass[k] * dot(g, b.position[k]);
   }
   if (settings_.models.normal == NormalModel::none) return e;
   // Hertz potential: integral of (4/3) E* sqrt(R*) d^{3/2} = (8/15) E* sqrt(R*) d^{5/2}.
@@ -53,9 +61,9 @@ EnergyReport Simulation::energies() const {
   std::vector<MeshContactCandidate> candidates(32);
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
-      const bool moving = settings_.meshes[m].rotation.has_value();
-      const Vec3 o = mesh_origin_[m];
-      const Vec3 x = moving ? o + mesh_rotation_[m].apply_inverse(p.position[i] - o) : p.position[i];
+      const Vec3 o = mesh_world_centre_[m];
+      const Vec3 x = mesh_moving_[m] ? mesh_rest_centre_[m] + mesh_rotation_[m].apply_inverse(p.position[i] - o)
+                                     : p.position[i];
       const std::size_t found = meshes_[m].sphere_contacts(x, p.radius[i], candidates, query);
       if (found > candidates.size()) continue;
       const auto& c = materials_.wall_pair(p.material[i], settings_.meshes[m].material);

@@ -18,6 +18,12 @@
 
 namespace plowshare::dem {
 
+// Dynamic state of a mesh wall's RigidMotion, for checkpoints.
+struct MeshMotionState {
+  RigidPose pose;
+  double servo_speed_m_s = 0.0;
+};
+
 struct EnergyReport {
   double translational_j = 0.0;
   double rotational_j = 0.0;
@@ -36,6 +42,8 @@ class Simulation {
   // Validated append (no overlap check: samplers place them apart); the list is rebuilt at
   // the next step.
   ErrorText add_particles(std::span<const ParticleSpec> specs);
+  // Validated append of rigid clumps (templates from the settings); no overlap check.
+  ErrorText add_clumps(std::span<const ClumpSpec> specs);
   void step();
   void run_steps(std::uint64_t n);
 
@@ -50,6 +58,10 @@ class Simulation {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   const ParticleStore& particles() const { return particles_; }
+  const BodyStore& bodies() const { return bodies_; }
+  const std::vector<ClumpTemplate>& clump_templates() const { return settings_.clump_templates; }
+  // Index in particles() of the particle with this id (valid until the next step).
+  std::uint32_t particle_index(std::uint32_t id) const { return index_of_id_.at(id); }
   // For tests and set-up code: changes invalidate the forces, recomputed before the next step.
   ParticleStore& mutable_particles();
   const MaterialTable& materials() const { return materials_; }
@@ -65,6 +77,13 @@ class Simulation {
   std::uint64_t triangle_force_evaluations() const { return triangle_force_evaluations_; }
   void reset_triangle_forces();
   double mesh_angle_rad(std::size_t mesh) const;
+  // The mesh's phase motion, or null when it has none (fixed, or the closed-form rotation).
+  const RigidMotion* mesh_motion(std::size_t mesh) const;
+  // Checkpoint support for mesh motions (one entry per mesh; ignored for meshes without one)
+  // and the mesh loads of the last evaluation, which the servo reads at the next step.
+  std::vector<MeshMotionState> mesh_motion_states() const;
+  void restore_mesh_motion(const std::vector<MeshMotionState>& states,
+                           const std::vector<WallLoad>& loads);
   std::size_t mesh_contacts() const { return mesh_contacts_; }
   std::size_t mesh_slot_overflows() const { return mesh_slot_overflows_; }
   void set_wall_enabled(std::size_t wall, bool enabled);
@@ -81,7 +100,7 @@ class Simulation {
   // Checkpoint support: the complete dynamic state, independent of the internal order.
   std::vector<KeyedContact> keyed_contacts() const;
   void restore_state(ParticleStore particles, std::uint64_t step_count,
-                     std::vector<KeyedContact> contacts);
+                     std::vector<KeyedContact> contacts, BodyStore bodies = {});
   // Re-sorts and rebuilds at once. A checkpoint is written right after this call and a
   // restart rebuilds on load, so both continue from the same order and the same list, which
   // keeps them bitwise identical.
@@ -97,10 +116,20 @@ class Simulation {
   void evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force, Vec3* mesh_torque,
                        Vec3* mesh_force_torque, unsigned* mesh_count, std::size_t& overflow);
   ErrorText check_particle(const ParticleSpec& s) const;
+  ErrorText check_clump(const ClumpSpec& s) const;
+  // Clump bodies (SimulationClumps.cpp): half kick and drift of the bodies with their members
+  // placed after it (returns the largest squared member displacement since the last rebuild),
+  // the second half kick, and the reduction of member forces to the bodies.
+  double kick_drift_bodies(double half_dt_s, double dt_s);
+  void kick_bodies(double half_dt_s);
+  void reduce_body_forces();
+  void index_particles();
 
   SimulationSettings settings_;
   MaterialTable materials_;
   ParticleStore particles_;
+  BodyStore bodies_;
+  std::vector<std::uint32_t> index_of_id_;  // particle id -> index in particles_
   NeighborList neighbors_;
   ContactHistoryStore history_;
   std::vector<WallFace> faces_;
@@ -116,9 +145,21 @@ class Simulation {
   std::vector<WallLoad> wall_loads_;
   std::vector<MeshWallGeometry> meshes_;
   std::vector<WallLoad> mesh_loads_;
+  // Per-step mesh kinematics: x_rest = rest_centre + R^T (x - world_centre); the surface
+  // velocity at x is linear_velocity + omega x (x - world_centre). The closed-form rotation
+  // uses its origin as both centres (as before, bitwise); a phase motion uses the pose
+  // (rest centre 0, world centre its translation).
+  std::vector<std::optional<RigidMotion>> mesh_motion_;
+  std::vector<std::uint8_t> mesh_moving_;
+  std::vector<std::uint8_t> mesh_translating_;  // linear_velocity may be non-zero
+  std::vector<Vec3> mesh_servo_direction_;      // zero when the mesh has no servo phase
   std::vector<Rotation> mesh_rotation_;
   std::vector<Vec3> mesh_omega_;
-  std::vector<Vec3> mesh_origin_;
+  std::vector<Vec3> mesh_linear_velocity_;
+  std::vector<Vec3> mesh_rest_centre_;
+  std::vector<Vec3> mesh_world_centre_;
+  void update_mesh_kinematics(double t_s);
+  void advance_mesh_motions(double t_s, double dt_s);
   std::vector<Vec3> mesh_reference_;
   std::vector<std::vector<Vec3>> triangle_force_sum_;
   std::uint64_t triangle_force_evaluations_ = 0;
