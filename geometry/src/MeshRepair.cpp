@@ -12,6 +12,8 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <numeric>
+#include <tuple>
 #include <unordered_map>
 
 #include "geometry/GeometryError.h"
@@ -35,7 +37,8 @@ struct CellHash {
 };
 
 // Merges vertices within tol of each other (cells of size tol, neighbours searched), keeping
-// the first one seen.
+// the one with the smallest coordinates: the result depends on the points, not on the order
+// they come in (CGAL's union lists them in an order that follows memory addresses).
 std::vector<std::uint32_t> merge_close_vertices(const std::vector<Vec3>& in, double tol,
                                                 std::vector<Vec3>& out) {
   std::unordered_map<CellKey, std::vector<std::uint32_t>, CellHash> grid;
@@ -45,7 +48,12 @@ std::vector<std::uint32_t> merge_close_vertices(const std::vector<Vec3>& in, dou
                    static_cast<long long>(std::floor(p.y / tol)),
                    static_cast<long long>(std::floor(p.z / tol))};
   };
-  for (std::size_t i = 0; i < in.size(); ++i) {
+  std::vector<std::uint32_t> order(in.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return std::tie(in[a].x, in[a].y, in[a].z) < std::tie(in[b].x, in[b].y, in[b].z);
+  });
+  for (const std::uint32_t i : order) {
     const CellKey k = key(in[i]);
     std::int64_t found = -1;
     for (long long dx = -1; dx <= 1 && found < 0; ++dx)

@@ -77,8 +77,10 @@ TriangleMesh union_of_solids(const std::vector<TriangleMesh>& parts) {
   for (auto v : result.vertices()) {
     const auto& p = result.point(v);
     index[v] = static_cast<std::uint32_t>(out.vertices.size());
-    out.vertices.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()),
-                            CGAL::to_double(p.z())});
+    // Rounded from the exact value: to_double of a lazy number may return its interval's
+    // approximation or the exact value's rounding, depending on what was computed before.
+    out.vertices.push_back({CGAL::to_double(CGAL::exact(p.x())), CGAL::to_double(CGAL::exact(p.y())),
+                            CGAL::to_double(CGAL::exact(p.z()))});
   }
   for (const auto& part : parts) {
     for (const auto& name : part.patch_names) out.patch_index(name);

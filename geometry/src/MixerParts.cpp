@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/CanonicalMesh.h"
 #include "DevelopedSlab.h"
 #include "DrumWallMap.h"
 #include "MeshRepair.h"
@@ -33,7 +34,7 @@ TriangleMesh relabel(TriangleMesh m, const std::string& label) {
 // The union's doubles rounded back: merge what the rounding brought within nanometres.
 TriangleMesh joined(const std::vector<TriangleMesh>& parts, const std::string& name) {
   std::vector<std::string> repairs;
-  return detail::repair_triangle_soup(detail::union_of_solids(parts), name, repairs);
+  return canonical_mesh(detail::repair_triangle_soup(detail::union_of_solids(parts), name, repairs));
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "BladeLayout.h"
+#include "geometry/CanonicalMesh.h"
 #include "DevelopedSlab.h"
 #include "MeshRepair.h"
 #include "MeshUnion.h"
@@ -34,7 +35,7 @@ TriangleMesh build_plowshare(const PlowshareParameters& p) {
   // The exact union is rounded to doubles; points that the rounding brings within nanometres
   // of each other (where a rod face passes through a slab vertex) are merged here.
   std::vector<std::string> repairs;
-  return detail::repair_triangle_soup(detail::union_of_solids(parts), "plowshare", repairs);
+  return canonical_mesh(detail::repair_triangle_soup(detail::union_of_solids(parts), "plowshare", repairs));
 }
 
 }  // namespace plowshare::geometry
