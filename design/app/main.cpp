@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", study_out, "output folder of the study (overrides [study] output_folder)");
   bool study_rerun = false;
   app.add_flag("--rerun", study_rerun, "run every design again, ignoring finished runs in runs/");
+  bool study_designs_only = false;
+  app.add_flag("--designs-only", study_designs_only, "build, check and write the designs; run nothing");
 
   GeometryRequest geometry;
   bool list_parameters = false;
@@ -63,6 +65,7 @@ int main(int argc, char** argv) {
     StudyRunOptions options;
     options.output_override = study_out;
     options.rerun = study_rerun;
+    options.designs_only = study_designs_only;
     return run_study(study_path, options, std::cout, std::cerr);
   }
   std::cout << app.help();

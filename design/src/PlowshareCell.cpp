@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
+#include "dem/ClumpInsertion.h"
+#include "dem/ClumpTemplate.h"
 #include "dem/HcpLatticeSampler.h"
 #include "dem/MeshWall.h"
 
@@ -79,9 +82,14 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   const CellSettings& cell = in.cell;
   const PowderMaterial& pm = in.material;
   const double r = in.fidelity.particle_radius_m;
-  if (pm.shape != GrainShape::sphere) {
-    throw std::invalid_argument("material.shape: the engine does not run clumped grains (" + pm.name +
-                                ") in the plowshare cell yet; use a sphere material");
+  const bool clumped = pm.shape == GrainShape::corn_starch_clump;
+  // A clumped grain's size is its largest extent, the diameter of a sphere of the same radius
+  // (4 mm grains at the paper's 2 mm).
+  std::optional<dem::ClumpTemplate> clump;
+  if (clumped) {
+    auto made = dem::corn_starch_clump(2.0 * r);
+    if (!made) throw std::invalid_argument("fidelity.particle_radius_m: " + made.error());
+    clump = std::move(made).value();
   }
   PlowshareCell out;
   dem::SimulationSettings& s = out.settings;
@@ -137,7 +145,9 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
 
   // How much powder.
   const double drum_volume = std::numbers::pi * cell.drum_radius_m * cell.drum_radius_m * cell.drum_length_m;
-  const double grain_volume = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double grain_volume = clumped ? clump->volume_m3 : 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  // Lattice and clearance are set by the grain's bounding sphere.
+  const double grain_radius = clumped ? clump->bounding_radius_m : r;
   const double solid_volume = cell.fill_mass_kg > 0.0 ? cell.fill_mass_kg / pm.density_kg_m3
                                                       : cell.bulk_fill_fraction * drum_volume * pm.bulk_solid_fraction;
   const auto wanted = std::size_t(std::llround(solid_volume / grain_volume));
@@ -153,13 +163,13 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   region.axis_direction = drum.axis_direction;
   region.radius_m = cell.drum_radius_m;
   region.length_m = cell.drum_length_m;
-  const double spacing = 2.0 * r * kLatticeGap;
-  std::vector<Vec3> sites = dem::hcp_lattice(region, spacing, r * kLatticeGap);
-  auto geometry = dem::MeshWallGeometry::create(wall, 4.0 * r);
+  const double spacing = 2.0 * grain_radius * kLatticeGap;
+  std::vector<Vec3> sites = dem::hcp_lattice(region, spacing, grain_radius * kLatticeGap);
+  auto geometry = dem::MeshWallGeometry::create(wall, 4.0 * grain_radius);
   if (!geometry) throw std::invalid_argument("design: " + geometry.error());
   std::vector<dem::MeshContactCandidate> found(8);
   std::vector<std::uint32_t> scratch;
-  const double clearance = r * 1.5;
+  const double clearance = grain_radius * 1.5;
   std::erase_if(sites, [&](const Vec3& p) {
     return geometry.value().sphere_contacts(p, clearance, found, scratch) > 0;
   });
@@ -173,15 +183,22 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   sites.resize(wanted);
   std::mt19937_64 rng(20261213);
   std::uniform_real_distribution<double> jitter(-kJitter_m_s, kJitter_m_s);
-  s.particles.reserve(wanted);
-  for (const Vec3& p : sites) {
-    dem::ParticleSpec spec;
-    spec.position_m = p;
-    spec.velocity_m_s = {jitter(rng), jitter(rng), jitter(rng)};
-    spec.radius_m = r;
-    spec.material = 0;
-    s.particles.push_back(spec);
+  if (clumped) {
+    s.clump_templates = {*clump};
+    s.clumps = dem::clumps_at(sites, dem::ClumpSpec{}, 20261214);
+    for (auto& c : s.clumps) c.velocity_m_s = {jitter(rng), jitter(rng), jitter(rng)};
+  } else {
+    s.particles.reserve(wanted);
+    for (const Vec3& p : sites) {
+      dem::ParticleSpec spec;
+      spec.position_m = p;
+      spec.velocity_m_s = {jitter(rng), jitter(rng), jitter(rng)};
+      spec.radius_m = r;
+      spec.material = 0;
+      s.particles.push_back(spec);
+    }
   }
+  out.grains = wanted;
   s.meshes.push_back(std::move(wall));
   out.plowshare_mesh = 0;
   out.particle_volume_m3 = double(wanted) * grain_volume;

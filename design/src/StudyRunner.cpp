@@ -201,18 +201,19 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   };
 
   const PlowshareCellInput input{study.cell, study.fidelity, study.material, study.threads};
-  if (study.material.shape != GrainShape::sphere) {
+  if (options.designs_only) {
     json designs = json::array();
     for (auto& st : stages) {
       st.entry["simulation"] = "not run";
       designs.push_back(st.entry);
     }
-    const std::string why = "not available: the engine does not run clumped grains (" + study.material.name +
-                            ") in the plowshare cell yet";
-    write_study_json(designs, {{"geometry", "done"}, {"simulation", why}, {"ranking", "not run"}, {"full_mixer", "not run"}});
-    out << "wrote " << (dir / "designs").string() << "/ and " << (dir / "study.json").string() << '\n';
-    out << "simulation stage: " << why << "; no metrics or ranking were produced\n";
-    return 4;
+    write_study_json(designs, {{"geometry", "done"},
+                               {"simulation", "not run (--designs-only)"},
+                               {"ranking", "not run"},
+                               {"full_mixer", "not run"}});
+    out << "wrote " << (dir / "designs").string() << "/ and " << (dir / "study.json").string()
+        << "; no simulations (--designs-only)\n";
+    return 0;
   }
 
   // Stage 2: one cell run per design, reused when its inputs are unchanged.
@@ -244,7 +245,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     if (reused) {
       out << "  run " << st.name << ": reused (inputs unchanged, " << hash << ")\n";
     } else {
-      out << "  run " << st.name << ": " << cell.settings.particles.size() << " particles ("
+      out << "  run " << st.name << ": " << cell.grains
+          << (cell.settings.clumps.empty() ? " particles (" : " clumps (")
           << short_number(cell.fill_mass_kg) << " kg), until t = " << study.fidelity.duration_s << " s\n";
       fs::create_directories(inflight);
       CellRunSettings rs;
@@ -301,7 +303,9 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
                               {"force_map_xdmf", "runs/" + st.name + ".forcemap.xdmf"},
                               {"input_hash", hash},
                               {"reused", reused},
-                              {"particles", record->particles},
+                              {"grains", cell.grains},
+                              {"grain_shape", cell.settings.clumps.empty() ? "sphere" : "clump"},
+                              {"spheres", record->particles},
                               {"fill_mass_kg", cell.fill_mass_kg},
                               {"time_step_s", record->time_step_s},
                               {"steps", record->steps},

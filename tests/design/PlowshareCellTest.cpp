@@ -72,6 +72,29 @@ TEST(PlowshareCell, FillIsTheBulkFillFractionAtThePowdersSolidFraction) {
   EXPECT_GT(cell.settings.max_impact_speed_m_s, 4.7 - 1e-3);
 }
 
+TEST(PlowshareCell, CornStarchFillsTheCellWithRandomlyTurnedClumps) {
+  const double r = 0.01;
+  PlowshareCellInput in = coarse_input(r);
+  in.material = library_powder("corn_starch");
+  const PlowshareCell cell = build_plowshare_cell(original_blade(), in);
+  ASSERT_TRUE(cell.settings.particles.empty());
+  ASSERT_EQ(cell.settings.clump_templates.size(), 1u);
+  const auto& grain = cell.settings.clump_templates[0];
+  EXPECT_EQ(grain.members.size(), 11u);
+  EXPECT_EQ(cell.settings.clumps.size(), cell.grains);
+  const double solid_m3 = 0.33 * kPi * 0.25 * 0.25 * 0.40 * 0.34;
+  EXPECT_NEAR(double(cell.grains), solid_m3 / grain.volume_m3, 1.0);
+  EXPECT_NEAR(cell.fill_mass_kg, solid_m3 * 1450.0, 0.01 * cell.fill_mass_kg);
+  // Not all turned alike, and no two bounding spheres overlap.
+  EXPECT_NE(cell.settings.clumps[0].orientation.w, cell.settings.clumps[1].orientation.w);
+  for (std::size_t a = 0; a + 1 < std::min<std::size_t>(cell.grains, 200); ++a) {
+    for (std::size_t b = a + 1; b < cell.grains; ++b) {
+      const auto d = cell.settings.clumps[a].position_m - cell.settings.clumps[b].position_m;
+      EXPECT_GE(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), 2.0 * grain.bounding_radius_m);
+    }
+  }
+}
+
 TEST(PlowshareCell, FillMassReplacesTheFraction) {
   PlowshareCellInput in = coarse_input(0.01);
   in.cell.fill_mass_kg = 5.0;
@@ -129,10 +152,6 @@ TEST(PlowshareCell, WingsFollowThePatchLabelsOrTheAxialSide) {
 
 TEST(PlowshareCell, RefusesWhatItCannotRunWithTheKeyAtFault) {
   const geometry::TriangleMesh blade = original_blade();
-  PlowshareCellInput starch = coarse_input(0.01);
-  starch.material = library_powder("corn_starch");
-  EXPECT_NE(refusal(blade, starch).find("material.shape"), std::string::npos);
-
   PlowshareCellInput small_drum = coarse_input(0.01);
   small_drum.cell.drum_radius_m = 0.15;
   EXPECT_NE(refusal(blade, small_drum).find("cell.drum_radius_m"), std::string::npos);

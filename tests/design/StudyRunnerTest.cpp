@@ -1,11 +1,12 @@
 // The study command end to end: every design built, checked and written, study.json written
 // atomically; a tiny sphere study simulated, ranked, reused when unchanged and resumed after an
-// interruption; a clump material stopped before the simulations, and saying so.
+// interruption; a tiny corn-starch (clump) study simulated.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -147,6 +148,30 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
   EXPECT_EQ(count_of(rehashed.str(), ": reused"), 0u) << rehashed.str();
 }
 
+TEST(StudyRunner, CornStarchClumpsRunInTheCell) {
+  const fs::path dir = fs::temp_directory_path() / "plowshare-study-starch";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::string study = replaced(kTinyStudy, "library = \"baking_soda\"", "library = \"corn_starch\"");
+  study = replaced(study, "[[design]]\npreset = \"variant2\"\n", "");
+  study = replaced(study, "[cell]\n", "[cell]\nbulk_fill_fraction = 0.05\n");  // ~150 grains
+  std::ofstream(dir / "study.toml") << study;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, out, err), 0) << err.str() << out.str();
+  EXPECT_NE(out.str().find(" clumps ("), std::string::npos) << out.str();
+  std::ifstream in(dir / "results" / "study.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["designs"].size(), 1u);
+  const auto& sim = j["designs"][0]["simulation"];
+  EXPECT_EQ(sim["grain_shape"], "clump");
+  // Eleven member spheres per grain; the fill mass is the bulk fill at corn starch's 0.34.
+  EXPECT_EQ(sim["spheres"].get<std::size_t>(), 11 * sim["grains"].get<std::size_t>());
+  const double expected_kg = 0.05 * std::numbers::pi * 0.25 * 0.25 * 0.40 * 0.34 * 1450.0;
+  EXPECT_NEAR(sim["fill_mass_kg"].get<double>(), expected_kg, 0.02 * expected_kg);
+  EXPECT_GT(sim["metrics"]["moment_max_nm"]["mean"].get<double>(), 1.0);
+  EXPECT_EQ(sim["metrics"]["revolutions"], 1);
+}
+
 TEST(StudyRunner, WritesEveryDesignAndTheResolvedStudy) {
   const fs::path dir = fs::temp_directory_path() / "plowshare-study-runner";
   fs::remove_all(dir);
@@ -170,9 +195,11 @@ preset = "variant1"
 vary = { tilt_deg = [25, 35] }
 )";
   std::ostringstream out, err;
-  const int code = run_study(dir / "study.toml", {}, out, err);
-  EXPECT_EQ(code, 4) << err.str();  // corn starch is a clump: stopped before the simulations
-  EXPECT_NE(out.str().find("simulation stage: not available"), std::string::npos);
+  StudyRunOptions designs_only;
+  designs_only.designs_only = true;
+  const int code = run_study(dir / "study.toml", designs_only, out, err);
+  EXPECT_EQ(code, 0) << err.str();
+  EXPECT_NE(out.str().find("no simulations (--designs-only)"), std::string::npos);
   for (const char* name : {"variant2", "paddle", "v1_tilt_deg_25", "v1_tilt_deg_35"}) {
     EXPECT_TRUE(fs::exists(dir / "results" / "designs" / (std::string(name) + ".stl"))) << name;
     EXPECT_TRUE(fs::exists(dir / "results" / "designs" / (std::string(name) + ".ply"))) << name;
@@ -188,9 +215,9 @@ vary = { tilt_deg = [25, 35] }
     EXPECT_EQ(e.path().string().find(".partial-"), std::string::npos);
   }
   // --out replaces the study's folder; a bad study is refused with exit 2.
-  StudyRunOptions options;
+  StudyRunOptions options = designs_only;
   options.output_override = dir / "elsewhere";
-  EXPECT_EQ(run_study(dir / "study.toml", options, out, err), 4);
+  EXPECT_EQ(run_study(dir / "study.toml", options, out, err), 0);
   EXPECT_TRUE(fs::exists(dir / "elsewhere" / "study.json"));
   std::ofstream(dir / "bad.toml") << "[material]\nlibrary = \"baking_soda\"\n";
   std::ostringstream bad;

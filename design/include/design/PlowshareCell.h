@@ -46,11 +46,13 @@ struct PlowshareCell {
   double fill_mass_kg = 0.0;
   double particle_volume_m3 = 0.0;
   std::size_t lattice_sites = 0;  // free sites the fill was taken from
+  std::size_t grains = 0;         // spheres, or clumps for a clumped material
 };
 
 // Throws std::invalid_argument with the study key at fault (cell.*, fidelity.*, material.*)
-// when the cell cannot be built: fill larger than the drum holds above the blade, a corn
-// starch fill before the engine has clumps, a mesh that does not fit the drum.
+// when the cell cannot be built: fill larger than the drum holds, a mesh that does not fit
+// the drum. Corn starch grains are the paper's eleven-sphere clump with a largest extent of
+// twice fidelity.particle_radius_m, on a lattice of their bounding spheres, randomly turned.
 PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const PlowshareCellInput& input);
 
 WingTriangles wing_triangles(const geometry::TriangleMesh& blade);

@@ -13,11 +13,12 @@ namespace plowshare::design {
 struct StudyRunOptions {
   std::filesystem::path output_override;  // --out DIR
   bool rerun = false;                     // --rerun: ignore finished runs
+  bool designs_only = false;              // --designs-only: build, check and write, no runs
   double progress_every_wall_s = 10.0;
 };
 
-// Exit codes: 0 complete, 1 a run failed, 2 invalid study or design, 4 stopped before the
-// simulations because the engine cannot run this material yet (clumped grains).
+// Exit codes: 0 complete (or the designs written with designs_only), 1 a run or the ranking
+// failed, 2 invalid study or design.
 int run_study(const std::filesystem::path& study_path, const StudyRunOptions& options,
               std::ostream& out, std::ostream& err);
 
