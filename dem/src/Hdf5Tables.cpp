@@ -5,23 +5,41 @@
 namespace plowshare::dem {
 namespace {
 
-void string_attribute(hid_t object, const std::string& name, const std::string& value) {
+bool string_attribute(hid_t object, const std::string& name, const std::string& value) {
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, value.empty() ? 1 : value.size());
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t attr = H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, value.c_str());
-  H5Aclose(attr);
+  const bool ok = attr >= 0 && H5Awrite(attr, type, value.c_str()) >= 0;
+  if (attr >= 0) H5Aclose(attr);
   H5Sclose(space);
   H5Tclose(type);
+  return ok;
 }
+
+// HDF5 prints its own error stack by default; we report errors ourselves, and put the
+// library's handler back afterwards.
+class QuietHdf5Errors {
+ public:
+  QuietHdf5Errors() {
+    H5Eget_auto2(H5E_DEFAULT, &function_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, function_, data_); }
+  QuietHdf5Errors(const QuietHdf5Errors&) = delete;
+  QuietHdf5Errors& operator=(const QuietHdf5Errors&) = delete;
+
+ private:
+  H5E_auto2_t function_ = nullptr;
+  void* data_ = nullptr;
+};
 
 }  // namespace
 
 ErrorText append_hdf5_group(const std::string& path, const std::string& group,
                             const std::vector<Hdf5Dataset>& datasets,
                             const std::vector<std::pair<std::string, std::string>>& attributes) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const QuietHdf5Errors quiet;
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   if (file < 0) return "cannot open HDF5 file '" + path + "' for writing";
   const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
@@ -32,7 +50,9 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
   if (g < 0) {
     error = path + ": cannot create group '" + group + "' (does it exist already?)";
   } else {
-    for (const auto& [name, value] : attributes) string_attribute(g, name, value);
+    for (const auto& [name, value] : attributes) {
+      if (!string_attribute(g, name, value) && !error) error = path + ": cannot write attribute '" + name + "' of '" + group + "'";
+    }
     for (const auto& d : datasets) {
       const bool is_index = d.real.empty() && !d.index.empty();
       const std::size_t count = is_index ? d.index.size() : d.real.size();
@@ -50,13 +70,17 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
         error = path + ": cannot create dataset '" + group + "/" + d.name + "'";
         break;
       }
-      if (count > 0) {
-        H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
-                 is_index ? static_cast<const void*>(d.index.data()) : static_cast<const void*>(d.real.data()));
-      }
-      string_attribute(ds, "unit", d.unit.empty() ? "1" : d.unit);
+      const bool written =
+          count == 0 || H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
+                                 is_index ? static_cast<const void*>(d.index.data())
+                                          : static_cast<const void*>(d.real.data())) >= 0;
+      const bool unit_written = string_attribute(ds, "unit", d.unit.empty() ? "1" : d.unit);
       H5Dclose(ds);
       H5Sclose(space);
+      if (!written || !unit_written) {
+        error = path + ": cannot write dataset '" + group + "/" + d.name + "'";
+        break;
+      }
     }
     H5Gclose(g);
   }

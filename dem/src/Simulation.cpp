@@ -152,14 +152,17 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     a.rayleigh_time_s = 1e300;
     a.hertz_time_s = 1e300;
     // Rayleigh and particle-pair times for the materials particles can have (those no wall
-    // uses, and those the particles use); wall impacts with each wall's own material, so that
-    // a stiff steel wall does not shrink the step as if the particles were steel.
+    // uses, and those the particles and clumps use); wall impacts with each wall's own
+    // material, so that a stiff steel wall does not shrink the step as if the particles were
+    // steel. With no particle at the start (inserted later) every material counts.
     std::vector<bool> wall_material(sim.materials_.size(), false), particle_material(sim.materials_.size(), false);
     for (const auto& w : settings.walls) wall_material.at(w.material) = true;
     for (const auto& ms : settings.meshes) wall_material.at(ms.material) = true;
     for (const auto& p : settings.particles) particle_material.at(p.material) = true;
+    for (const auto& c : settings.clumps) particle_material.at(c.material) = true;
+    const bool particles_known = !settings.particles.empty() || !settings.clumps.empty();
     for (unsigned m = 0; m < sim.materials_.size(); ++m) {
-      if (wall_material[m] && !particle_material[m]) continue;
+      if (particles_known && wall_material[m] && !particle_material[m]) continue;
       const Material& pm = sim.materials_.material(m);
       a.rayleigh_time_s = std::min(a.rayleigh_time_s, rayleigh_time_s(pm, r_min));
       a.hertz_time_s = std::min(a.hertz_time_s, hertz_contact_time_s(pm, r_min, settings.max_impact_speed_m_s));

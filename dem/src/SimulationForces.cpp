@@ -170,7 +170,9 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       mesh_torque[m] -= cross(contact - mesh_reference_[m], lever_force) + out.couple_on_i;
       mesh_force_torque[m] -= cross(contact - mesh_reference_[m], out.force_on_i);
       ++mesh_count[m];
-      contributions.push_back({std::uint32_t(m), k.triangle, -out.force_on_i});
+      // Force maps live on the surface: a moving mesh's triangle forces in its rest frame.
+      contributions.push_back(
+          {std::uint32_t(m), k.triangle, moving ? mesh_rotation_[m].apply_inverse(-out.force_on_i) : -out.force_on_i});
     }
   }
   for (int s = 0; s < kMeshSlots; ++s) {

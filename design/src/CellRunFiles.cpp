@@ -42,9 +42,43 @@ json vec_json(const dem::Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 }  // namespace
 
-std::string cell_input_hash(const geometry::TriangleMesh& blade, const PlowshareCellInput& in) {
+std::string cell_input_hash(const geometry::TriangleMesh& blade, const PlowshareCellInput& in,
+                            const PlowshareCell& cell) {
   Fnv1a f;
   f.text(PLOWSHARE_VERSION_TEXT);
+  f.bytes(&kCellRunRevision, sizeof kCellRunRevision);
+  // The scenario as built: what the cell's own constants (lattice, jitter, seeds, steel)
+  // made of the inputs.
+  const dem::SimulationSettings& sc = cell.settings;
+  for (const auto& p : sc.particles) {
+    const double v[7] = {p.position_m.x, p.position_m.y, p.position_m.z, p.velocity_m_s.x,
+                         p.velocity_m_s.y, p.velocity_m_s.z, p.radius_m};
+    f.bytes(v, sizeof v);
+  }
+  for (const auto& c : sc.clumps) {
+    const double v[10] = {c.position_m.x, c.position_m.y, c.position_m.z, c.orientation.w, c.orientation.x,
+                          c.orientation.y, c.orientation.z, c.velocity_m_s.x, c.velocity_m_s.y, c.velocity_m_s.z};
+    f.bytes(v, sizeof v);
+  }
+  for (const auto& t : sc.clump_templates) {
+    for (const auto& m : t.members) {
+      const double v[4] = {m.centre_m.x, m.centre_m.y, m.centre_m.z, m.radius_m};
+      f.bytes(v, sizeof v);
+    }
+  }
+  for (const auto& m : sc.materials) {
+    const double v[6] = {m.youngs_modulus_pa, m.poisson_ratio, m.density_kg_m3, m.restitution, m.friction,
+                         m.rolling_resistance};
+    f.bytes(v, sizeof v);
+  }
+  for (const auto& w : sc.walls) {
+    const double v[5] = {w.axis_start_m.y, w.radius_m, w.length_m, double(w.material), double(int(w.shape))};
+    f.bytes(v, sizeof v);
+  }
+  const double run[3] = {sc.max_impact_speed_m_s, sc.time_step_s, sc.gravity_m_s2.z};
+  f.bytes(run, sizeof run);
+  const int revolutions = in.fidelity.revolutions_averaged;
+  f.bytes(&revolutions, sizeof revolutions);
   for (const auto& v : blade.vertices) {
     const double xyz[3] = {v.x, v.y, v.z};
     f.bytes(xyz, sizeof xyz);

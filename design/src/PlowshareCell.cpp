@@ -11,6 +11,7 @@
 #include "dem/ClumpTemplate.h"
 #include "dem/HcpLatticeSampler.h"
 #include "dem/MeshWall.h"
+#include "geometry/InsideTest.h"
 
 namespace plowshare::design {
 namespace {
@@ -68,14 +69,16 @@ WingTriangles wing_triangles(const geometry::TriangleMesh& blade) {
   return w;
 }
 
-double minimum_cell_duration_s(const CellSettings& cell, int revolutions) {
+double minimum_cell_duration_s(const CellSettings& cell, int revolutions, double output_interval_s) {
   const double ramp = cell.shaft_speed_rad_s / cell.shaft_acceleration_rad_s2;
   const double ramp_angle = 0.5 * cell.shaft_speed_rad_s * ramp;
   const double two_pi = 2.0 * std::numbers::pi;
   // First rod-up instant at or after the end of the ramp.
   const double first_top = rod_up_angle_rad() + two_pi * std::ceil((ramp_angle - rod_up_angle_rad()) / two_pi - 1e-9);
   const double period = two_pi / cell.shaft_speed_rad_s;
-  return ramp + (first_top - ramp_angle) / cell.shaft_speed_rad_s + (revolutions + 0.02) * period;
+  // The load history holds interval means: the last revolution needs a sample past its end.
+  const double margin = std::max(0.02 * period, 2.0 * output_interval_s);
+  return ramp + (first_top - ramp_angle) / cell.shaft_speed_rad_s + revolutions * period + margin;
 }
 
 PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const PlowshareCellInput& in) {
@@ -170,8 +173,12 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   std::vector<dem::MeshContactCandidate> found(8);
   std::vector<std::uint32_t> scratch;
   const double clearance = grain_radius * 1.5;
+  // Clear of every face, and not inside the solid: the clearance alone keeps sites deep in
+  // the blade's thick parts (the rod) at small grain sizes.
+  const geometry::InsideTest solid(blade);
   std::erase_if(sites, [&](const Vec3& p) {
-    return geometry.value().sphere_contacts(p, clearance, found, scratch) > 0;
+    return geometry.value().sphere_contacts(p, clearance, found, scratch) > 0 ||
+           solid.inside(geometry::Vec3{p.x, p.y, p.z});
   });
   out.lattice_sites = sites.size();
   if (sites.size() < wanted) {

@@ -88,6 +88,9 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
   std::vector<AxialSnapshot> axial_snapshots;
   std::vector<Vec3> window_start_sums;
   std::uint64_t window_start_evaluations = 0;
+  bool window_closed = false;
+  std::vector<Vec3> window_end_sums;
+  std::uint64_t window_end_evaluations = 0;
 
   const auto started = std::chrono::steady_clock::now();
   auto last_report = started;
@@ -130,7 +133,13 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
       if (tops > last_tops && sim.time_s() >= cell.ramp_end_time_s) {
         std::vector<double> now = axial_by_id(sim.particles());
         if (window_open) {
-          rec.passes.push_back(pass_axial_displacement(pass_start, now, engaged));
+          if (!window_closed) rec.passes.push_back(pass_axial_displacement(pass_start, now, engaged));
+          // The force map and the snapshots cover the revolutions the metrics average.
+          if (!window_closed && rs.revolutions > 0 && rec.passes.size() >= std::size_t(rs.revolutions)) {
+            window_closed = true;
+            window_end_sums = sums;
+            window_end_evaluations = evals;
+          }
         } else {
           window_open = true;
           window_start_sums = sums;
@@ -144,7 +153,7 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
     }
     if (step % snapshot_steps == 0) {
       if (output) output->on_snapshot(sim);
-      if (window_open) axial_snapshots.push_back({sim.time_s(), axial_by_id(sim.particles())});
+      if (window_open && !window_closed) axial_snapshots.push_back({sim.time_s(), axial_by_id(sim.particles())});
     }
     const auto now = std::chrono::steady_clock::now();
     if (rs.progress && (std::chrono::duration<double>(now - last_report).count() >= rs.progress_every_wall_s ||
@@ -169,8 +178,8 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
   rec.particle_steps_per_s = rec.wall_s > 0.0 ? double(total_steps) * double(rec.particles) / rec.wall_s : 0.0;
 
   // Force map over the evaluated window.
-  const auto& sums = sim.triangle_force_sum(plow);
-  const auto evals = sim.triangle_force_evaluations();
+  const auto& sums = window_closed ? window_end_sums : sim.triangle_force_sum(plow);
+  const auto evals = window_closed ? window_end_evaluations : sim.triangle_force_evaluations();
   rec.mean_triangle_force_n.assign(sums.size(), Vec3{});
   if (window_open && evals > window_start_evaluations) {
     const double inv = 1.0 / double(evals - window_start_evaluations);

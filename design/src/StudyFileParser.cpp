@@ -242,7 +242,8 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     if (fid.snapshot_interval_s <= 0.0) f->fail("snapshot_interval_s", "must be > 0");
   }
   const double ramp_s = study.cell.shaft_speed_rad_s / study.cell.shaft_acceleration_rad_s2;
-  const double needed = minimum_cell_duration_s(study.cell, study.fidelity.revolutions_averaged);
+  const double needed = minimum_cell_duration_s(study.cell, study.fidelity.revolutions_averaged,
+                                                study.fidelity.output_interval_s);
   if (study.fidelity.duration_s < needed) {
     const toml::table* f = root["fidelity"].as_table();
     const Table ft(f ? *f : root, file, f ? "fidelity" : "");

@@ -225,11 +225,6 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   json designs = json::array();
   json run_timings = json::object();
   for (auto& st : stages) {
-    const std::string hash = cell_input_hash(st.mesh, input);
-    const fs::path record_path = runs / (st.name + ".json");
-    std::optional<CellRunRecord> record;
-    if (!options.rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
-    const bool reused = record.has_value();
     PlowshareCell cell;
     try {
       cell = build_plowshare_cell(st.mesh, input);
@@ -237,6 +232,16 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       err << "design-study: " << study.path.string() << ": design " << st.name << ": " << e.what() << '\n';
       return 2;
     }
+    if (!(st.report.metrics.working_area_m2 > 0.0) || !(st.report.metrics.axial_width_m > 0.0)) {
+      err << "design-study: " << st.entry.value("origin", study.path.string()) << ": design " << st.name
+          << " has no working surface (working area or axial width 0): no face meets the powder\n";
+      return 2;
+    }
+    const std::string hash = cell_input_hash(st.mesh, input, cell);
+    const fs::path record_path = runs / (st.name + ".json");
+    std::optional<CellRunRecord> record;
+    if (!options.rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
+    const bool reused = record.has_value();
     LoadMetricSettings ms;
     ms.ramp_end_time_s = cell.ramp_end_time_s;
     ms.working_area_m2 = st.report.metrics.working_area_m2;
@@ -255,6 +260,7 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       rs.snapshot_interval_s = study.fidelity.snapshot_interval_s;
       rs.h5_path = inflight / (st.name + ".h5");
       rs.progress_every_wall_s = options.progress_every_wall_s;
+      rs.revolutions = study.fidelity.revolutions_averaged;
       const std::string name = st.name;
       rs.progress = [&out, name](const CellProgress& p) {
         out << "    " << name << ": t " << short_number(p.simulated_time_s, "%.2f") << " / "
@@ -266,6 +272,9 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         record = run_plowshare_cell(cell, rs);
         const PlowshareLoadSummary summary = summarize_plowshare_loads(record->history, ms);
         append_run_results(rs.h5_path, cell, *record, summary);
+        // The old record goes first: a stop between the move and the new record must not
+        // leave an old record beside the new run's files.
+        fs::remove(record_path);
         move_into_place(inflight, runs, st.name);
         write_run_record(record_path, hash, *record);
       } catch (const std::exception& e) {

@@ -14,6 +14,8 @@ using Triangle = std::array<std::uint32_t, 3>;
 
 // Coplanar within rounding of an exact construction to doubles (distance over size).
 constexpr double kFlatSine = 1e-9;
+// Vertices are snapped to multiples of 2^-40 m; flatness allows for that much movement.
+constexpr double kSnap_m = 0x1p-40;
 
 // A fixed pseudo-random weight per vertex rank: the perturbation that makes the Delaunay
 // triangulation of cocircular points unique (a regular triangulation with infinitesimal
@@ -144,7 +146,7 @@ TriangleMesh canonical_mesh(const TriangleMesh& in) {
       const Vec3 n = newell / norm(newell);
       const Vec3 centre = (pa + pb + pc + pd) / 4.0;
       bool flat = true;
-      for (const Vec3* q : {&pa, &pb, &pc, &pd}) flat = flat && std::abs(dot(*q - centre, n)) <= kFlatSine * span;
+      for (const Vec3* q : {&pa, &pb, &pc, &pd}) flat = flat && std::abs(dot(*q - centre, n)) <= kFlatSine * span + 2.0 * kSnap_m;
       if (!flat) continue;
       // The other diagonal must leave two proper triangles facing the same way.
       const double min_area2 = 0.0;

@@ -147,7 +147,9 @@ TEST(TriangleGrid, FindsEveryTriangleWithinReach) {
     for (std::uint32_t t = 0; t < m.t.size(); ++t) {
       const auto& f = m.t[t];
       const double d = norm(p - closest_point_on_triangle(p, m.v[f[0]], m.v[f[1]], m.v[f[2]]).point);
-      if (d < r) ASSERT_TRUE(std::binary_search(found.begin(), found.end(), t));
+      if (d < r) {
+        ASSERT_TRUE(std::binary_search(found.begin(), found.end(), t));
+      }
     }
   }
 }

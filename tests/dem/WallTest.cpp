@@ -145,6 +145,21 @@ TEST(TimeStep, AStiffWallMaterialLimitsOnlyTheWallImpact) {
   EXPECT_GT(sim.time_step_s(), 50.0 * 0.1 * rayleigh_time_s(steel, 0.005));
 }
 
+TEST(TimeStep, WithNoParticleAtTheStartTheWallsMaterialCounts) {
+  // Particles inserted later of the wall's own material: the step is that material's, not
+  // left unbounded because no particle named it at the start.
+  Material soda{"baking_soda", 5.2e5, 0.3, 2200.0, 0.5, 0.77, 0.3};
+  SimulationSettings s;
+  s.materials = {soda};
+  s.walls = {test::floor_plane(-0.01)};
+  s.expected_min_radius_m = 0.005;
+  s.expected_max_radius_m = 0.005;
+  s.max_impact_speed_m_s = 4.7;
+  Simulation sim = test::make_simulation(s);
+  EXPECT_DOUBLE_EQ(sim.time_step_s(), std::min(0.1 * rayleigh_time_s(soda, 0.005),
+                                               hertz_contact_time_s(soda, 0.005, 4.7) / 50.0));
+}
+
 TEST(SimulationCreate, RefusesImpossibleValuesWithAClearMessage) {
   SimulationSettings s;
   s.materials = {test_material()};

@@ -11,6 +11,7 @@
 #include "dem/MeshWall.h"
 #include "geometry/PlowshareBuilder.h"
 #include "geometry/PlowshareParameters.h"
+#include "geometry/Primitives.h"
 
 namespace plowshare::design {
 namespace {
@@ -95,6 +96,23 @@ TEST(PlowshareCell, CornStarchFillsTheCellWithRandomlyTurnedClumps) {
   }
 }
 
+TEST(PlowshareCell, NoGrainStartsInsideAThickBlade) {
+  // An 80 mm cube on the rod's place: its core lies 40 mm from every face, beyond the
+  // clearance, and a deep fill reaches it.
+  const geometry::TriangleMesh cube = geometry::make_box_mesh({0.15, 0.0, 0.0}, {0.08, 0.08, 0.08}, 0.02);
+  PlowshareCellInput in = coarse_input(0.01);
+  in.cell.bulk_fill_fraction = 0.7;
+  const PlowshareCell cell = build_plowshare_cell(cube, in);
+  double lowest = INFINITY;
+  for (const auto& p : cell.settings.particles) {
+    const auto& c = p.position_m;
+    lowest = std::min(lowest, c.z);
+    EXPECT_FALSE(std::abs(c.x - 0.15) < 0.04 && std::abs(c.y) < 0.04 && std::abs(c.z) < 0.04)
+        << c.x << " " << c.y << " " << c.z;
+  }
+  EXPECT_LT(lowest, -0.04);  // the fill does reach below the cube
+}
+
 TEST(PlowshareCell, FillMassReplacesTheFraction) {
   PlowshareCellInput in = coarse_input(0.01);
   in.cell.fill_mass_kg = 5.0;
@@ -175,6 +193,8 @@ TEST(PlowshareCell, MinimumDurationWaitsForTheFirstRodUpAfterTheRamp) {
   CellSettings quick;
   quick.shaft_acceleration_rad_s2 = 37.70;
   EXPECT_NEAR(minimum_cell_duration_s(quick, 3), omega / 37.70 + 3.02 * 2.0 * kPi / omega, 1e-4);
+  // A coarse output interval lengthens the margin: the last revolution needs a sample past it.
+  EXPECT_NEAR(minimum_cell_duration_s(quick, 3, 0.01), omega / 37.70 + 3.0 * 2.0 * kPi / omega + 0.02, 1e-4);
 }
 
 }  // namespace

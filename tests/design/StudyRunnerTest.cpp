@@ -110,6 +110,14 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
     EXPECT_GT(lateral, 0.0) << d["name"];
     EXPECT_TRUE(std::isfinite(m["net_axial_force_at_bottom_n"]["mean"].get<double>())) << d["name"];
     EXPECT_FALSE(d["simulation"]["reused"].get<bool>());
+    // The force map is in the blade's rest frame (rod along +x, moving towards -z): the powder
+    // pushes the working faces back, along +z, over the whole revolution. (Summed in the world
+    // frame, a revolution would cancel the x and z parts.)
+    for (const auto& p : d["simulation"]["patch_forces"]) {
+      if (p["patch"] != "left_face" && p["patch"] != "right_face") continue;
+      const double fz = p["mean_force_n"][2].get<double>();
+      EXPECT_GT(fz, 0.5 * p["mean_force_magnitude_n"].get<double>()) << d["name"] << " " << p["patch"];
+    }
     EXPECT_GE(d["pareto_rank"].get<int>(), 1);
   }
   const std::string ranking = read_file(results / "ranking.csv");

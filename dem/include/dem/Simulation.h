@@ -69,8 +69,9 @@ class Simulation {
 
   const std::vector<WallLoad>& wall_loads() const { return wall_loads_; }
   // Mesh walls: load of the last force evaluation (torque about the rotation origin, or the
-  // mesh's torque_reference_m when it does not move), and per triangle the particles' force
-  // summed over every evaluation since reset_triangle_forces() (divide by
+  // mesh's torque_reference_m when it does not move), and per triangle the particles' force,
+  // in the mesh's rest frame (the frame of its vertices as given), summed over every
+  // evaluation since reset_triangle_forces() (divide by
   // triangle_force_evaluations() for the mean: a force map over an output interval).
   const std::vector<WallLoad>& mesh_loads() const { return mesh_loads_; }
   const std::vector<Vec3>& triangle_force_sum(std::size_t mesh) const { return triangle_force_sum_.at(mesh); }

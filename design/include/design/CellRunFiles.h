@@ -15,10 +15,16 @@
 
 namespace plowshare::design {
 
+// Bump when the engine's physics or the cell run's sampling change in a way the inputs do not
+// show: every finished run is then done again instead of reused.
+inline constexpr int kCellRunRevision = 2;
+
 // 16 hex digits (FNV-1a, 64 bit) over the mesh (vertices, triangles, labels), the material,
-// the cell, the fidelity and the engine version. Threads are left out: they change the
-// summation order, not the physics.
-std::string cell_input_hash(const geometry::TriangleMesh& blade, const PlowshareCellInput& input);
+// the cell, the fidelity (revolutions averaged included: the force map covers them), the
+// scenario as built (initial grains, materials, walls) and the software version and
+// kCellRunRevision. Threads are left out: they change the summation order, not the physics.
+std::string cell_input_hash(const geometry::TriangleMesh& blade, const PlowshareCellInput& input,
+                            const PlowshareCell& cell);
 
 void write_run_record(const std::filesystem::path& path, const std::string& input_hash,
                       const CellRunRecord& record);

@@ -33,6 +33,8 @@ struct CellRunSettings {
   std::filesystem::path h5_path;  // empty: no file
   std::function<void(const CellProgress&)> progress;
   double progress_every_wall_s = 10.0;
+  // Passes, snapshots and the force map stop after this many revolutions (0: to the end).
+  int revolutions = 0;
 };
 
 struct PatchForce {

@@ -42,8 +42,9 @@ struct CellSettings {
 };
 
 // The shortest cell run that holds `revolutions` whole revolutions after the ramp (rod-up to
-// rod-up; the rod starts along +x and is up at 1.5 pi), plus 2% of a revolution.
-double minimum_cell_duration_s(const CellSettings& cell, int revolutions);
+// rod-up; the rod starts along +x and is up at 1.5 pi), plus 2% of a revolution or two output
+// intervals, whichever is longer.
+double minimum_cell_duration_s(const CellSettings& cell, int revolutions, double output_interval_s = 0.0);
 
 struct FidelitySettings {
   double particle_radius_m = 0.005;
