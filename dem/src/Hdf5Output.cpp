@@ -6,21 +6,13 @@
 #include <filesystem>
 #include <fstream>
 
+#include "Hdf5Attributes.h"
 #include "dem/Simulation.h"
 
 namespace plowshare::dem {
 namespace {
 
-void write_string_attribute(hid_t object, const char* name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, value.c_str());
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-}
+using detail::write_string_attribute;
 
 void write_double_attribute(hid_t object, const char* name, double value) {
   const hid_t space = H5Screate(H5S_SCALAR);

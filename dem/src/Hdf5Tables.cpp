@@ -2,20 +2,10 @@
 
 #include <hdf5.h>
 
+#include "Hdf5Attributes.h"
+
 namespace plowshare::dem {
 namespace {
-
-bool string_attribute(hid_t object, const std::string& name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const bool ok = attr >= 0 && H5Awrite(attr, type, value.c_str()) >= 0;
-  if (attr >= 0) H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-  return ok;
-}
 
 // HDF5 prints its own error stack by default; we report errors ourselves, and put the
 // library's handler back afterwards.
@@ -51,7 +41,7 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
     error = path + ": cannot create group '" + group + "' (does it exist already?)";
   } else {
     for (const auto& [name, value] : attributes) {
-      if (!string_attribute(g, name, value) && !error) error = path + ": cannot write attribute '" + name + "' of '" + group + "'";
+      if (!detail::write_string_attribute(g, name, value) && !error) error = path + ": cannot write attribute '" + name + "' of '" + group + "'";
     }
     for (const auto& d : datasets) {
       const bool is_index = d.real.empty() && !d.index.empty();
@@ -74,7 +64,7 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
           count == 0 || H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                                  is_index ? static_cast<const void*>(d.index.data())
                                           : static_cast<const void*>(d.real.data())) >= 0;
-      const bool unit_written = string_attribute(ds, "unit", d.unit.empty() ? "1" : d.unit);
+      const bool unit_written = detail::write_string_attribute(ds, "unit", d.unit.empty() ? "1" : d.unit);
       H5Dclose(ds);
       H5Sclose(space);
       if (!written || !unit_written) {

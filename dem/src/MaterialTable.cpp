@@ -18,8 +18,7 @@ ErrorText check_coefficients(double e, double mu, double crr) {
 PairCoefficients make_pair(const Material& a, const Material& b, double e, double mu, double crr,
                            DampingModel damping) {
   PairCoefficients c;
-  c.effective_youngs_pa = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus_pa +
-                                 (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus_pa);
+  c.effective_youngs_pa = effective_youngs_modulus_pa(a, b);
   c.effective_shear_pa =
       1.0 / (2.0 * (2.0 - a.poisson_ratio) * (1.0 + a.poisson_ratio) / a.youngs_modulus_pa +
              2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus_pa);
@@ -48,6 +47,11 @@ PairCoefficients make_pair(const Material& a, const Material& b, double e, doubl
 }
 
 }  // namespace
+
+double effective_youngs_modulus_pa(const Material& a, const Material& b) {
+  return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus_pa +
+                (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus_pa);
+}
 
 ErrorText Material::validate() const {
   if (!(youngs_modulus_pa > 0.0)) return "material '" + name + "': youngs_modulus must be > 0";

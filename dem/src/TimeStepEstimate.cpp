@@ -26,15 +26,15 @@ double sphere_mass(const Material& m, double radius_m) {
 }  // namespace
 
 double hertz_contact_time_s(const Material& m, double radius_m, double impact_speed_m_s) {
+  // E / (2 (1 - nu^2)): effective_youngs_modulus_pa(m, m) up to the last bit, kept in this
+  // form so that time steps (and runs) stay bitwise what they were.
   const double e_star = m.youngs_modulus_pa / (2.0 * (1.0 - m.poisson_ratio * m.poisson_ratio));
   return hertz_time(e_star, 0.5 * radius_m, 0.5 * sphere_mass(m, radius_m), impact_speed_m_s);
 }
 
 double hertz_wall_contact_time_s(const Material& particle, const Material& wall, double radius_m,
                                  double impact_speed_m_s) {
-  const double e_star = 1.0 / ((1.0 - particle.poisson_ratio * particle.poisson_ratio) / particle.youngs_modulus_pa +
-                               (1.0 - wall.poisson_ratio * wall.poisson_ratio) / wall.youngs_modulus_pa);
-  return hertz_time(e_star, radius_m, sphere_mass(particle, radius_m), impact_speed_m_s);
+  return hertz_time(effective_youngs_modulus_pa(particle, wall), radius_m, sphere_mass(particle, radius_m), impact_speed_m_s);
 }
 
 }  // namespace plowshare::dem

@@ -1,4 +1,5 @@
 #include "design/PlowshareCell.h"
+#include "design/PlowshareLoadMetrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,6 @@ constexpr double kLatticeGap = 1.02;
 // Initial speeds are jittered by this much so that the lattice does not fall as a crystal.
 constexpr double kJitter_m_s = 0.05;
 
-double rod_up_angle_rad() { return 1.5 * std::numbers::pi; }
 
 dem::MeshWallSettings blade_wall(const geometry::TriangleMesh& blade, unsigned material) {
   dem::MeshWallSettings m;
@@ -74,7 +74,7 @@ double minimum_cell_duration_s(const CellSettings& cell, int revolutions, double
   const double ramp_angle = 0.5 * cell.shaft_speed_rad_s * ramp;
   const double two_pi = 2.0 * std::numbers::pi;
   // First rod-up instant at or after the end of the ramp.
-  const double first_top = rod_up_angle_rad() + two_pi * std::ceil((ramp_angle - rod_up_angle_rad()) / two_pi - 1e-9);
+  const double first_top = kRodUpAngle_rad + two_pi * std::ceil(turns_since_rod_up(ramp_angle) - 1e-9);
   const double period = two_pi / cell.shaft_speed_rad_s;
   // The load history holds interval means: the last revolution needs a sample past its end.
   const double margin = std::max(0.02 * period, 2.0 * output_interval_s);

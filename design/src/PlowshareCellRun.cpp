@@ -14,11 +14,8 @@ namespace {
 
 using dem::Vec3;
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kRodUp = 1.5 * std::numbers::pi;
-
 // Rod-up instants passed before `angle`.
-long long tops_before(double angle) { return (long long)std::floor((angle - kRodUp) / kTwoPi); }
+long long tops_before(double angle) { return (long long)std::floor(turns_since_rod_up(angle)); }
 
 std::vector<double> axial_by_id(const dem::ParticleStore& p) {
   std::vector<double> y(p.size());

@@ -9,10 +9,6 @@ namespace plowshare::design {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kTop = 1.5 * std::numbers::pi;     // rod pointing up
-
-// Unwrapped count of rod-up crossings before angle a: revolution k spans k..k+1.
-double turns_since_top(double a) { return (a - kTop) / kTwoPi; }
 
 std::vector<LoadSample> smoothed(const std::vector<LoadSample>& h, double window) {
   if (window <= 0.0 || h.size() < 3) return h;
@@ -88,14 +84,14 @@ PlowshareLoadSummary summarize_plowshare_loads(const std::vector<LoadSample>& ra
   std::size_t i = 0;
   while (i < h.size() && h[i].time_s < settings.ramp_end_time_s) ++i;
   if (i >= h.size()) return summary;
-  double next_top = std::ceil(turns_since_top(h[i].rod_angle_rad));
+  double next_top = std::ceil(turns_since_rod_up(h[i].rod_angle_rad));
   int index = 0;
   while (true) {
     // Samples of revolution [next_top, next_top + 1) in turns since a rod-up instant.
     std::size_t first = i;
-    while (first < h.size() && turns_since_top(h[first].rod_angle_rad) < next_top) ++first;
+    while (first < h.size() && turns_since_rod_up(h[first].rod_angle_rad) < next_top) ++first;
     std::size_t end = first;
-    while (end < h.size() && turns_since_top(h[end].rod_angle_rad) < next_top + 1.0) ++end;
+    while (end < h.size() && turns_since_rod_up(h[end].rod_angle_rad) < next_top + 1.0) ++end;
     if (end >= h.size() || first >= end) break;  // incomplete revolution at the end
     if (settings.max_revolutions > 0 && index >= settings.max_revolutions) break;
     RevolutionMetrics r;
@@ -109,7 +105,7 @@ PlowshareLoadSummary summarize_plowshare_loads(const std::vector<LoadSample>& ra
       r.lateral_force_max_n = std::max(r.lateral_force_max_n, lateral_force_n(h[k]));
     }
     // The bottom instant lies half a turn after the rod-up instant.
-    const double bottom_angle = kTop + kTwoPi * next_top + std::numbers::pi;
+    const double bottom_angle = kRodUpAngle_rad + kTwoPi * next_top + std::numbers::pi;
     std::size_t k = first;
     while (k + 1 < end && h[k + 1].rod_angle_rad < bottom_angle) ++k;
     const auto& a = h[k];

@@ -21,6 +21,9 @@ struct Material {
   ErrorText validate() const;
 };
 
+// Hertz's effective modulus of two bodies in contact: 1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b.
+double effective_youngs_modulus_pa(const Material& a, const Material& b);
+
 // Explicit coefficients for one material pair (order of a and b does not matter).
 struct PairProperties {
   unsigned material_a = 0;

@@ -17,10 +17,19 @@
 //   Table 3 column matches neither exactly (387.3 / 89.7 = 4.32, not its 4.45).
 // - moment_per_area_n_m = max moment / working-surface area; moment_per_width_n = max moment /
 //   axial width.
+#include <numbers>
 #include <string>
 #include <vector>
 
 namespace plowshare::design {
+
+// Shaft angle at which the rod points straight up (rod along +x at angle 0, turning towards -z;
+// the bottom is half a turn later).
+inline constexpr double kRodUpAngle_rad = 1.5 * std::numbers::pi;
+// Turns since the rod-up instant at kRodUpAngle_rad: revolution k after it spans [k, k + 1).
+inline double turns_since_rod_up(double angle_rad) {
+  return (angle_rad - kRodUpAngle_rad) / (2.0 * std::numbers::pi);
+}
 
 struct LoadSample {
   double time_s = 0.0;
