@@ -19,6 +19,10 @@ Result<RunController> RunController::create(const RunSchedule& schedule) {
   return c;
 }
 
+std::uint64_t RunController::step_count_to(const RunSchedule& schedule, const Simulation& sim) {
+  return std::uint64_t(std::llround((schedule.end_time_s - sim.settings().start_time_s) / sim.time_step_s()));
+}
+
 ErrorText RunController::run(Simulation& sim) {
   const double dt = sim.time_step_s();
   auto every = [dt](double interval) -> std::uint64_t {
@@ -27,15 +31,14 @@ ErrorText RunController::run(Simulation& sim) {
   const std::uint64_t sample = every(schedule_.sample_every_s);
   const std::uint64_t snapshot = every(schedule_.snapshot_every_s);
   const std::uint64_t checkpoint = every(schedule_.checkpoint_every_s);
-  const double t0 = sim.settings().start_time_s;
-  const std::uint64_t last =
-      std::uint64_t(std::llround((schedule_.end_time_s - t0) / dt));
+  const std::uint64_t last = step_count_to(schedule_, sim);
   // A short first step makes forces, contacts and loads of the initial state available.
   for (auto* o : observers_) o->on_start(sim);
   const bool fresh = sim.step_count() == 0;
   while (sim.step_count() < last) {
     sim.step();
     for (const auto& inflow : inflows_) inflow.apply(sim);
+    for (auto* o : observers_) o->on_step(sim);
     const std::uint64_t k = sim.step_count();
     if (sample && (k % sample == 0 || (fresh && k == 1)))
       for (auto* o : observers_) o->on_sample(sim);

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "dem/Hdf5Output.h"
+#include "dem/Observer.h"
+#include "dem/RunController.h"
 #include "dem/Simulation.h"
 
 namespace plowshare::design {
@@ -41,6 +43,143 @@ void mark_engaged(const dem::ParticleStore& p, std::size_t mesh, std::vector<std
   }
 }
 
+// What the cell run measures, as an observer of the engine's run loop: every step adds the
+// blade's loads to the interval sums, every output interval closes a LoadSample and checks
+// for a rod-up instant (passes, the evaluation window), every snapshot keeps the axial
+// positions for the dispersion fit.
+class CellMeasurement : public dem::Observer {
+ public:
+  CellMeasurement(const PlowshareCell& cell, const CellRunSettings& rs, std::uint64_t sample_steps,
+                  std::uint64_t total_steps, CellRunRecord& rec)
+      : cell_(cell), rs_(rs), sample_steps_(sample_steps), total_steps_(total_steps), rec_(rec) {}
+
+  void on_start(const dem::Simulation& sim) override {
+    evaluations_before_ = sim.triangle_force_evaluations();
+    last_tops_ = tops_before(sim.mesh_angle_rad(cell_.plowshare_mesh));
+    started_ = last_report_ = std::chrono::steady_clock::now();
+  }
+
+  void on_step(const dem::Simulation& sim) override {
+    const std::size_t plow = cell_.plowshare_mesh;
+    const dem::WallLoad& load = sim.mesh_loads()[plow];
+    moment_sum_ += -dot(load.torque_nm, cell_.shaft_axis);
+    axial_force_sum_ += load.force_n.y;
+    angle_sum_ += sim.mesh_angle_rad(plow);
+    time_sum_ += sim.time_s();
+    ++interval_steps_;
+    const std::uint64_t step = sim.step_count();
+    if (step % sample_steps_ == 0 || step == total_steps_) close_interval(sim);
+    report_progress(sim, step == total_steps_);
+  }
+
+  void on_snapshot(const dem::Simulation& sim) override {
+    if (window_open_ && !window_closed_) axial_snapshots_.push_back({sim.time_s(), axial_by_id(sim.particles())});
+  }
+
+  void on_finish(const dem::Simulation& sim) override {
+    if (interval_steps_ > 0) close_interval(sim);  // a last, partial interval
+  }
+
+  // The mean force per triangle over the evaluation window (the averaged revolutions).
+  std::vector<Vec3> mean_triangle_force(const dem::Simulation& sim) const {
+    const auto& sums = window_closed_ ? window_end_sums_ : sim.triangle_force_sum(cell_.plowshare_mesh);
+    const auto evals = window_closed_ ? window_end_evaluations_ : sim.triangle_force_evaluations();
+    std::vector<Vec3> mean(sums.size(), Vec3{});
+    if (window_open_ && evals > window_start_evaluations_) {
+      const double inv = 1.0 / double(evals - window_start_evaluations_);
+      for (std::size_t t = 0; t < sums.size(); ++t) mean[t] = (sums[t] - window_start_sums_[t]) * inv;
+    }
+    return mean;
+  }
+  const std::vector<AxialSnapshot>& axial_snapshots() const { return axial_snapshots_; }
+  double wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(); }
+
+ private:
+  void close_interval(const dem::Simulation& sim) {
+    const std::size_t plow = cell_.plowshare_mesh;
+    const auto& sums = sim.triangle_force_sum(plow);
+    const double left_now = axial_sum(sums, cell_.wings.left);
+    const double right_now = axial_sum(sums, cell_.wings.right);
+    const auto evals = sim.triangle_force_evaluations();
+    const double per_eval = evals > evaluations_before_ ? 1.0 / double(evals - evaluations_before_) : 0.0;
+    LoadSample s;
+    s.time_s = time_sum_ / double(interval_steps_);
+    s.rod_angle_rad = angle_sum_ / double(interval_steps_);
+    s.moment_nm = moment_sum_ / double(interval_steps_);
+    s.net_axial_force_n = axial_force_sum_ / double(interval_steps_);
+    s.left_wing_axial_force_n = (left_now - left_before_) * per_eval;
+    s.right_wing_axial_force_n = (right_now - right_before_) * per_eval;
+    if (!std::isfinite(s.moment_nm) || !std::isfinite(s.net_axial_force_n) ||
+        !std::isfinite(s.left_wing_axial_force_n) || !std::isfinite(s.right_wing_axial_force_n)) {
+      throw std::runtime_error("the simulation diverged (non-finite plowshare load) at t = " +
+                               std::to_string(sim.time_s()) + " s");
+    }
+    rec_.history.push_back(s);
+    left_before_ = left_now;
+    right_before_ = right_now;
+    evaluations_before_ = evals;
+    moment_sum_ = axial_force_sum_ = angle_sum_ = time_sum_ = 0.0;
+    interval_steps_ = 0;
+
+    const long long tops = tops_before(sim.mesh_angle_rad(plow));
+    if (window_open_) mark_engaged(sim.particles(), plow, engaged_);
+    if (tops > last_tops_ && sim.time_s() >= cell_.ramp_end_time_s) {
+      std::vector<double> now = axial_by_id(sim.particles());
+      if (window_open_) {
+        if (!window_closed_) rec_.passes.push_back(pass_axial_displacement(pass_start_, now, engaged_));
+        // The force map and the snapshots cover the revolutions the metrics average.
+        if (!window_closed_ && rs_.revolutions > 0 && rec_.passes.size() >= std::size_t(rs_.revolutions)) {
+          window_closed_ = true;
+          window_end_sums_ = sums;
+          window_end_evaluations_ = evals;
+        }
+      } else {
+        window_open_ = true;
+        window_start_sums_ = sums;
+        window_start_evaluations_ = evals;
+      }
+      pass_start_ = std::move(now);
+      engaged_.assign(pass_start_.size(), 0);
+    }
+    last_tops_ = tops;
+  }
+
+  void report_progress(const dem::Simulation& sim, bool last) {
+    if (!rs_.progress) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!last && std::chrono::duration<double>(now - last_report_).count() < rs_.progress_every_wall_s) return;
+    last_report_ = now;
+    const double wall = std::chrono::duration<double>(now - started_).count();
+    const double step = double(sim.step_count());
+    CellProgress p;
+    p.simulated_time_s = sim.time_s();
+    p.end_time_s = rs_.end_time_s;
+    p.particles = sim.particles().size();
+    p.particle_steps_per_s = wall > 0.0 ? step * double(p.particles) / wall : 0.0;
+    p.seconds_left = wall / step * (double(total_steps_) - step);
+    rs_.progress(p);
+  }
+
+  const PlowshareCell& cell_;
+  const CellRunSettings& rs_;
+  const std::uint64_t sample_steps_, total_steps_;
+  CellRunRecord& rec_;
+  // Per-step sums over the current output interval.
+  double moment_sum_ = 0.0, axial_force_sum_ = 0.0, angle_sum_ = 0.0, time_sum_ = 0.0;
+  std::uint64_t interval_steps_ = 0;
+  double left_before_ = 0.0, right_before_ = 0.0;
+  std::uint64_t evaluations_before_ = 0;
+  // Passes and the evaluation window (after the ramp, rod-up to rod-up).
+  bool window_open_ = false, window_closed_ = false;
+  long long last_tops_ = 0;
+  std::vector<double> pass_start_;
+  std::vector<std::uint8_t> engaged_;
+  std::vector<AxialSnapshot> axial_snapshots_;
+  std::vector<Vec3> window_start_sums_, window_end_sums_;
+  std::uint64_t window_start_evaluations_ = 0, window_end_evaluations_ = 0;
+  std::chrono::steady_clock::time_point started_, last_report_;
+};
+
 }  // namespace
 
 CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSettings& rs) {
@@ -52,150 +191,44 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
   rec.particles = sim.particles().size();
   rec.time_step_s = sim.time_step_s();
 
+  dem::RunSchedule schedule;
+  schedule.end_time_s = rs.end_time_s;
+  schedule.sample_every_s = rs.output_interval_s;
+  schedule.snapshot_every_s = rs.snapshot_interval_s;
+  auto controller = dem::RunController::create(schedule);
+  if (!controller) throw std::runtime_error("the cell's run schedule: " + controller.error());
+  const double dt = sim.time_step_s();
+  const auto sample_steps = std::max<std::uint64_t>(1, std::llround(rs.output_interval_s / dt));
+  CellMeasurement measurement(cell, rs, sample_steps, dem::RunController::step_count_to(schedule, sim), rec);
   std::unique_ptr<dem::Hdf5Output> output;
   if (!rs.h5_path.empty()) {
     auto made = dem::Hdf5Output::create({rs.h5_path.string(), 50});
     if (!made) throw std::runtime_error(made.error());
     output = std::move(made).value();
+    controller.value().add_observer(output.get());
   }
-  const double dt = sim.time_step_s();
-  const auto sample_steps = std::max<std::uint64_t>(1, std::llround(rs.output_interval_s / dt));
-  const auto snapshot_steps = std::max<std::uint64_t>(1, std::llround(rs.snapshot_interval_s / dt));
-  const auto total_steps = std::uint64_t(std::ceil(rs.end_time_s / dt - 1e-9));
-  const std::size_t plow = cell.plowshare_mesh;
-  const Vec3 axis = cell.shaft_axis;
+  controller.value().add_observer(&measurement);
+  if (auto e = controller.value().run(sim)) throw std::runtime_error(*e);
+  if (output && !output->error().empty()) throw std::runtime_error(output->error());
+  rec.steps = sim.step_count();
+  rec.wall_s = measurement.wall_s();
+  rec.particle_steps_per_s = rec.wall_s > 0.0 ? double(rec.steps) * double(rec.particles) / rec.wall_s : 0.0;
 
-  if (output) {
-    output->on_start(sim);
-    output->on_sample(sim);
-    output->on_snapshot(sim);
-  }
-
-  // Per-step sums over the current output interval.
-  double moment_sum = 0.0, axial_force_sum = 0.0, angle_sum = 0.0, time_sum = 0.0;
-  std::uint64_t interval_steps = 0;
-  double left_before = 0.0, right_before = 0.0;
-  std::uint64_t evaluations_before = sim.triangle_force_evaluations();
-
-  // Pass bookkeeping (after the ramp, rod-up to rod-up).
-  bool window_open = false;
-  long long last_tops = tops_before(sim.mesh_angle_rad(plow));
-  std::vector<double> pass_start;
-  std::vector<std::uint8_t> engaged;
-  std::vector<AxialSnapshot> axial_snapshots;
-  std::vector<Vec3> window_start_sums;
-  std::uint64_t window_start_evaluations = 0;
-  bool window_closed = false;
-  std::vector<Vec3> window_end_sums;
-  std::uint64_t window_end_evaluations = 0;
-
-  const auto started = std::chrono::steady_clock::now();
-  auto last_report = started;
-  for (std::uint64_t step = 1; step <= total_steps; ++step) {
-    sim.step();
-    const dem::WallLoad& load = sim.mesh_loads()[plow];
-    moment_sum += -dot(load.torque_nm, axis);
-    axial_force_sum += load.force_n.y;
-    angle_sum += sim.mesh_angle_rad(plow);
-    time_sum += sim.time_s();
-    ++interval_steps;
-
-    if (step % sample_steps == 0 || step == total_steps) {
-      const auto& sums = sim.triangle_force_sum(plow);
-      const double left_now = axial_sum(sums, cell.wings.left);
-      const double right_now = axial_sum(sums, cell.wings.right);
-      const auto evals = sim.triangle_force_evaluations();
-      const double per_eval = evals > evaluations_before ? 1.0 / double(evals - evaluations_before) : 0.0;
-      LoadSample s;
-      s.time_s = time_sum / double(interval_steps);
-      s.rod_angle_rad = angle_sum / double(interval_steps);
-      s.moment_nm = moment_sum / double(interval_steps);
-      s.net_axial_force_n = axial_force_sum / double(interval_steps);
-      s.left_wing_axial_force_n = (left_now - left_before) * per_eval;
-      s.right_wing_axial_force_n = (right_now - right_before) * per_eval;
-      if (!std::isfinite(s.moment_nm) || !std::isfinite(s.net_axial_force_n) ||
-          !std::isfinite(s.left_wing_axial_force_n) || !std::isfinite(s.right_wing_axial_force_n)) {
-        throw std::runtime_error("the simulation diverged (non-finite plowshare load) at t = " +
-                                 std::to_string(sim.time_s()) + " s");
-      }
-      rec.history.push_back(s);
-      left_before = left_now;
-      right_before = right_now;
-      evaluations_before = evals;
-      moment_sum = axial_force_sum = angle_sum = time_sum = 0.0;
-      interval_steps = 0;
-
-      const long long tops = tops_before(sim.mesh_angle_rad(plow));
-      if (window_open) mark_engaged(sim.particles(), plow, engaged);
-      if (tops > last_tops && sim.time_s() >= cell.ramp_end_time_s) {
-        std::vector<double> now = axial_by_id(sim.particles());
-        if (window_open) {
-          if (!window_closed) rec.passes.push_back(pass_axial_displacement(pass_start, now, engaged));
-          // The force map and the snapshots cover the revolutions the metrics average.
-          if (!window_closed && rs.revolutions > 0 && rec.passes.size() >= std::size_t(rs.revolutions)) {
-            window_closed = true;
-            window_end_sums = sums;
-            window_end_evaluations = evals;
-          }
-        } else {
-          window_open = true;
-          window_start_sums = sums;
-          window_start_evaluations = evals;
-        }
-        pass_start = std::move(now);
-        engaged.assign(pass_start.size(), 0);
-      }
-      last_tops = tops;
-      if (output) output->on_sample(sim);
-    }
-    if (step % snapshot_steps == 0) {
-      if (output) output->on_snapshot(sim);
-      if (window_open && !window_closed) axial_snapshots.push_back({sim.time_s(), axial_by_id(sim.particles())});
-    }
-    const auto now = std::chrono::steady_clock::now();
-    if (rs.progress && (std::chrono::duration<double>(now - last_report).count() >= rs.progress_every_wall_s ||
-                        step == total_steps)) {
-      last_report = now;
-      const double wall = std::chrono::duration<double>(now - started).count();
-      CellProgress p;
-      p.simulated_time_s = sim.time_s();
-      p.end_time_s = rs.end_time_s;
-      p.particles = sim.particles().size();
-      p.particle_steps_per_s = wall > 0.0 ? double(step) * double(p.particles) / wall : 0.0;
-      p.seconds_left = wall / double(step) * double(total_steps - step);
-      rs.progress(p);
-    }
-  }
-  if (output) {
-    output->on_finish(sim);
-    if (!output->error().empty()) throw std::runtime_error(output->error());
-  }
-  rec.steps = total_steps;
-  rec.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  rec.particle_steps_per_s = rec.wall_s > 0.0 ? double(total_steps) * double(rec.particles) / rec.wall_s : 0.0;
-
-  // Force map over the evaluated window.
-  const auto& sums = window_closed ? window_end_sums : sim.triangle_force_sum(plow);
-  const auto evals = window_closed ? window_end_evaluations : sim.triangle_force_evaluations();
-  rec.mean_triangle_force_n.assign(sums.size(), Vec3{});
-  if (window_open && evals > window_start_evaluations) {
-    const double inv = 1.0 / double(evals - window_start_evaluations);
-    for (std::size_t t = 0; t < sums.size(); ++t) rec.mean_triangle_force_n[t] = (sums[t] - window_start_sums[t]) * inv;
-  }
-  const auto& mesh = cell.settings.meshes[plow];
+  rec.mean_triangle_force_n = measurement.mean_triangle_force(sim);
+  const auto& mesh = cell.settings.meshes[cell.plowshare_mesh];
   std::vector<std::string> names = mesh.patch_names;
   if (mesh.face_patch.empty()) names = {"unlabelled"};
   rec.patch_forces.resize(names.size());
   for (std::size_t k = 0; k < names.size(); ++k) rec.patch_forces[k].patch = names[k];
-  for (std::size_t t = 0; t < sums.size(); ++t) {
+  for (std::size_t t = 0; t < rec.mean_triangle_force_n.size(); ++t) {
     const std::size_t k = mesh.face_patch.empty() ? 0 : mesh.face_patch[t];
     rec.patch_forces[k].mean_force_n += rec.mean_triangle_force_n[t];
   }
 
-  const double max_lag = cell.revolution_period_s;
+  const auto& snapshots = measurement.axial_snapshots();
   try {
-    if (axial_snapshots.size() >= 4) {
-      rec.dispersion = axial_dispersion(axial_snapshots, max_lag);
+    if (snapshots.size() >= 4) {
+      rec.dispersion = axial_dispersion(snapshots, cell.revolution_period_s);
     } else {
       rec.dispersion_note = "fewer than four axial snapshots after the ramp";
     }

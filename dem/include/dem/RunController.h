@@ -28,6 +28,8 @@ class RunController {
   void add_observer(Observer* observer) { observers_.push_back(observer); }
   void add_inflow(InflowSource inflow) { inflows_.push_back(std::move(inflow)); }
   ErrorText run(Simulation& sim);
+  // The step count at which run() stops for this schedule.
+  static std::uint64_t step_count_to(const RunSchedule& schedule, const Simulation& sim);
 
  private:
   RunSchedule schedule_;
