@@ -6,6 +6,11 @@
 // (broad phase per sphere and per step, and the mesh contacts).
 //
 //   dem_paddle_bench [N=20000] [spheres|clumps] [timed_steps=1000] [threads=1,2] [settle_s=0.3]
+//                    [peer_dir]
+// With peer_dir (spheres only), the settled bed, the blade and the deck's numbers are also written
+// there (paddle_bed.data, paddle.stl, paddle_vars.in) for the same run in LIGGGHTS:
+// bench/peer/paddle.in, driven by scripts/run_peer_paddle.sh. Spheres use LIGGGHTS' cdt rolling
+// so that both engines compute the same contact law.
 #include <omp.h>
 
 #include <chrono>
@@ -13,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -59,6 +65,38 @@ MeshWallSettings blade(Vec3 lo, Vec3 hi, int n) {
   return m;
 }
 
+// The settled bed as a LAMMPS data file of atom_style granular, with velocities and spins.
+void write_lammps_bed(const std::string& path, const ParticleStore& p, double density, double side) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "paddle bench bed (plowshare dem_paddle_bench)\n\n" << p.size() << " atoms\n2 atom types\n\n"
+      << -0.01 << " " << side + 0.01 << " xlo xhi\n"
+      << -0.01 << " " << side + 0.01 << " ylo yhi\n"
+      << -0.01 << " " << 4 * side << " zlo zhi\n\nAtoms\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << i + 1 << " 1 " << 2 * p.radius[i] << " " << density << " " << p.position[i].x << " "
+        << p.position[i].y << " " << p.position[i].z << "\n";
+  out << "\nVelocities\n\n";
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out << i + 1 << " " << p.velocity[i].x << " " << p.velocity[i].y << " " << p.velocity[i].z << " "
+        << p.omega[i].x << " " << p.omega[i].y << " " << p.omega[i].z << "\n";
+}
+
+void write_ascii_stl(const std::string& path, const MeshWallSettings& m) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "solid paddle\n";
+  for (const auto& t : m.triangles) {
+    const Vec3 a = m.vertices_m[t[0]], b = m.vertices_m[t[1]], c = m.vertices_m[t[2]];
+    Vec3 n = cross(b - a, c - a);
+    n *= 1.0 / std::sqrt(norm2(n));
+    out << " facet normal " << n.x << " " << n.y << " " << n.z << "\n  outer loop\n";
+    for (const Vec3& v : {a, b, c}) out << "   vertex " << v.x << " " << v.y << " " << v.z << "\n";
+    out << "  endloop\n endfacet\n";
+  }
+  out << "endsolid paddle\n";
+}
+
 bool inside_grown(const Vec3& x, Vec3 lo, Vec3 hi, double r) {
   return x.x > lo.x - r && x.x < hi.x + r && x.y > lo.y - r && x.y < hi.y + r && x.z > lo.z - r &&
          x.z < hi.z + r;
@@ -72,6 +110,9 @@ int main(int argc, char** argv) {
   const std::uint64_t timed_steps = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1000;
   const std::vector<int> thread_counts = parse_threads(argc > 4 ? argv[4] : "1,2");
   const double settle_s = argc > 5 ? std::atof(argv[5]) : 0.3;
+  const std::string peer_dir = argc > 6 ? argv[6] : "";
+  if (clumps && !peer_dir.empty())
+    return std::fprintf(stderr, "peer_dir: LIGGGHTS-PUBLIC has no clumps; spheres only\n"), 2;
 
   const double r = 0.002;
   const ClumpTemplate grain = corn_starch_clump(2 * r).value();
@@ -81,6 +122,9 @@ int main(int argc, char** argv) {
   Material soda{"baking_soda", 5.2e5, 0.3, 2200.0, 0.5, 0.77, 0.3};
   Material starch{"corn_starch", 1.2e5, 0.3, 1450.0, 0.3, 0.85, 0.2};
   SimulationSettings s;
+  if (!clumps) {
+    s.models.rolling = RollingModel::cdt;
+  }
   s.materials = {clumps ? starch : soda};
   s.wall_pairs = {PairProperties{0, 0, clumps ? 0.3 : 0.5, clumps ? 0.54 : 0.37, clumps ? 0.2 : 0.3}};
   WallSettings box;
@@ -134,6 +178,16 @@ int main(int argc, char** argv) {
               clumps ? "clumps" : "spheres", clumps ? sim.bodies().size() : sim.particles().size(),
               sim.particles().size(), side, settle_s,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (!peer_dir.empty()) {
+    write_lammps_bed(peer_dir + "/paddle_bed.data", sim.particles(), soda.density_kg_m3, side);
+    write_ascii_stl(peer_dir + "/paddle.stl", paddle);
+    std::ofstream vars(peer_dir + "/paddle_vars.in");
+    vars.precision(17);
+    vars << "variable side equal " << side << "\nvariable cx equal " << c.x << "\nvariable cy equal "
+         << c.y << "\nvariable cz equal " << c.z << "\nvariable omega equal " << spin.final_omega_rad_s
+         << "\nvariable nsteps equal " << timed_steps << "\n";
+    std::printf("# peer files written to %s\n", peer_dir.c_str());
+  }
   std::printf("mode bodies spheres threads steps seconds sphere_steps_per_s body_steps_per_s "
               "mesh_contacts seconds_without_mesh mesh_share\n");
   for (int threads : thread_counts) {

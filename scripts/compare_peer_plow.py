@@ -5,7 +5,7 @@ own series and prints the agreement figures.
   /usr/bin/python3 scripts/compare_peer_plow.py OUR.h5 LIGGGHTS_plow_ft.txt OUT.png [t_start_s]
 
 Needs Debian's python3-h5py and python3-matplotlib. OUR.h5: `design-study dem` output of the
-peer plow scenario (meshes/plow); the plow starts turning at t_start_s (default 0.3). The
+peer plow scenario (meshes/plow); the plow starts turning at t_start_s (default 0). The
 LIGGGHTS file holds 1 ms averages: step, t, angle_deg, Fx, Fy, Fz, Tx, Ty, Tz. Both torques are
 exerted by the particles on the plow about the shaft axis (y); the drive torque is -Ty.
 """
@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 def main():
     ours, peer, out = sys.argv[1:4]
-    t0 = float(sys.argv[4]) if len(sys.argv) > 4 else 0.3
+    t0 = float(sys.argv[4]) if len(sys.argv) > 4 else 0.0
     with h5py.File(ours, "r") as f:
         t = f["timeseries/time"][:]
         # LIGGGHTS' mesh/surface/stress torque is r x F without rolling torques: compare that.
@@ -34,10 +34,13 @@ def main():
     rows = [list(map(float, line.split())) for line in open(peer) if line.strip() and not line.startswith("#")]
     peer_t = [r[1] for r in rows]
     peer_drive = [-r[7] for r in rows]
-    # Our samples are instantaneous every output interval; average over the peer's 1 ms bins.
+    # LIGGGHTS' t is the mean of the bin's step times (ave/time 1 100 100 at dt 1e-5 -> the bin
+    # of t = 0.000505 holds steps 1..100): average our per-step samples over the same steps.
+    bin_s = peer_t[1] - peer_t[0]
     binned = []
     for tp in peer_t:
-        vals = [d for tt, d in zip(ours_t, ours_drive) if tp - 1e-3 < tt <= tp + 1e-9]
+        lo, hi = tp - 0.5 * bin_s, tp + 0.5 * bin_s
+        vals = [d for tt, d in zip(ours_t, ours_drive) if lo < tt <= hi]
         binned.append(sum(vals) / len(vals) if vals else float("nan"))
     pairs = [(a, b) for a, b in zip(binned, peer_drive) if a == a]
     peak_peer = max(peer_drive)

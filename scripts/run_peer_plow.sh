@@ -1,17 +1,33 @@
 #!/usr/bin/env bash
-# The LIGGGHTS peer plow case in our engine, side by side with the peer's recorded series.
-#   bash scripts/run_peer_plow.sh [WORK_DIR]      (about 5 minutes on 2 cores)
-# Takes the peer's particles and blade from ../shared/peers/liggghts (gen_init.py drum 50000,
-# results/plow.stl), runs studies/dem/peer_plow/scenario.toml, and compares the drive torque
-# with results/plow_ft_50000_cdt_np2.txt (needs Debian's python3-h5py and python3-matplotlib).
+# The LIGGGHTS peer plow case, side by side: LIGGGHTS and our engine turn the same blade in the
+# same bed, from the same settled state.
+#   bash scripts/setup.sh --peer && bash scripts/build.sh
+#   bash scripts/run_peer_plow.sh [WORK_DIR]     (about 15 minutes on 2 cores)
+# 1. gen_init.py drum 50000 (shared/peers/liggghts), LIGGGHTS settles it (bench_plow.in, mode
+#    settle, 2 ranks) and writes the settled bed with velocities and spins;
+# 2. LIGGGHTS turns the plow for 0.2 s from its restart (mode run, 2 ranks);
+# 3. our engine turns it from LIGGGHTS' settled bed (studies/dem/peer_plow/from_peer_settled.toml,
+#    LIGGGHTS' cdt rolling model);
+# 4. compare_peer_plow.py overlays the drive torques and prints the agreement figures.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 peer="${PEER_DIR:-$root/../shared/peers/liggghts}"
 work="${1:-$root/out/peer_plow}"
+np="${PEER_RANKS:-2}"
+for tool in liggghts mpirun; do
+  command -v "$tool" > /dev/null || { echo "run_peer_plow.sh: $tool missing: bash scripts/setup.sh --peer" >&2; exit 1; }
+done
+mpi=(mpirun --oversubscribe -np "$np")
+if [ "$(id -u)" = 0 ]; then mpi=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
 mkdir -p "$work"
-python3 "$peer/gen_init.py" drum 50000 "$work/init_drum_50000.data"
-cp "$peer/results/plow.stl" "$work/plow.stl"
-cp "$root/studies/dem/peer_plow/scenario.toml" "$work/scenario.toml"
-"$root/build/release/design-study" dem "$work/scenario.toml" --out "$work"
-/usr/bin/python3 "$root/scripts/compare_peer_plow.py" "$work/scenario.h5" \
-  "$peer/results/plow_ft_50000_cdt_np2.txt" "$work/peer_plow_torque.png" 0.3
+cd "$work"
+python3 "$peer/gen_init.py" drum 50000 init_drum_50000.data
+cp "$peer/results/plow.stl" plow.stl
+cp "$peer/bench_plow.in" bench_plow.in
+# LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
+"${mpi[@]}" liggghts -in bench_plow.in -var mode settle -var N 50000 -log log.settle -nocite > log.settle.screen 2>&1
+"${mpi[@]}" liggghts -in bench_plow.in -var mode run -var N 50000 -log log.run -nocite > log.run.screen 2>&1
+cp "$root/studies/dem/peer_plow/from_peer_settled.toml" from_peer_settled.toml
+"$root/build/release/design-study" dem from_peer_settled.toml --out "$work"
+/usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt.txt \
+  peer_plow_torque.png 0

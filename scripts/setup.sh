@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian package plowshare needs to build, test and benchmark.
 # Idempotent; fails loudly on the first error. Run as root (or with sudo).
+#   bash scripts/setup.sh          build, test, benchmark
+#   bash scripts/setup.sh --peer   also LIGGGHTS (the peer engine), Open MPI and the Python
+#                                  packages that the side-by-side scripts and plots use
 set -euo pipefail
 
 if [ "$(id -u)" -ne 0 ]; then
@@ -21,6 +24,13 @@ packages=(
   libcli11-dev
   nlohmann-json3-dev
 )
+
+if [ "${1:-}" = "--peer" ]; then
+  packages+=(liggghts openmpi-bin python3-h5py python3-numpy python3-matplotlib)
+elif [ -n "${1:-}" ]; then
+  echo "setup.sh: unknown option '$1' (expected --peer or nothing)" >&2
+  exit 2
+fi
 
 export DEBIAN_FRONTEND=noninteractive
 apt-get update

@@ -111,6 +111,48 @@ TEST(RollingResistance, EpsdStoppingDistanceMatchesModel) {
   EXPECT_NEAR(s / predicted_distance(m, crr * weight * kR, rs.lever_m, v0), 1.0, 0.02);
 }
 
+TEST(RollingResistance, CdtStoppingDistanceMatchesModel) {
+  const double crr = 0.1, v0 = 0.1;
+  const Material m = test_material(0.5, 0.8, crr, 1e8);
+  auto rs = resting_sphere(m, RollingModel::cdt);
+  const double s = stopping_distance(rs.sim, v0, rs.lever_m);
+  const double weight = test::sphere_mass(m, kR) * kG;
+  // LIGGGHTS cdt against a wall: Crr F_el (R - delta/2), no gate.
+  EXPECT_NEAR(s / predicted_distance(m, crr * weight * rs.lever_m, rs.lever_m, v0), 1.0, 0.02);
+}
+
+// Two pressed spheres on the x axis, frictionless, spinning about y at omega_i and omega_j.
+// Returns the y torque on the first after one step.
+double pair_spin_torque(RollingModel rolling, double omega_i, double omega_j, double overlap_m) {
+  const Material m = test_material(0.5, 0.0, 0.2, 1e8);
+  SimulationSettings s;
+  s.materials = {m};
+  s.models.rolling = rolling;
+  s.models.constant_torque.wait_collision_time = false;
+  s.gravity_m_s2 = {};
+  s.particles = {sphere({0, 0, 0}, kR, {}, {0, omega_i, 0}),
+                 sphere({2 * kR - overlap_m, 0, 0}, kR, {}, {0, omega_j, 0})};
+  s.time_step_s = 1e-9;
+  Simulation sim = test::make_simulation(s);
+  sim.step();
+  return sim.particles().torque[0].y;
+}
+
+TEST(RollingResistance, CdtResistsTheRelativeSpinWithTheEffectiveRadius) {
+  const double overlap = 2e-6, crr = 0.2;
+  // E* = E / (2 (1 - nu^2)), R* = R / 2, F_el = 4/3 E* sqrt(R*) overlap^1.5.
+  const double e_star = 1e8 / (2.0 * (1 - 0.09));
+  const double r_star = 0.5 * kR;
+  const double f_el = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(overlap, 1.5);
+  // Counter-rotating (the pair rolls on itself): the couple is Crr F_el R*, against omega_i.
+  EXPECT_NEAR(pair_spin_torque(RollingModel::cdt, 50, -50, overlap) / (-crr * f_el * r_star), 1.0,
+              1e-3);
+  // Turning together is no relative spin for cdt...
+  EXPECT_NEAR(pair_spin_torque(RollingModel::cdt, 50, 50, overlap), 0.0, 1e-6 * crr * f_el * r_star);
+  // ...but the paper engine's direction, from the surface velocities, resists it.
+  EXPECT_LT(pair_spin_torque(RollingModel::constant_torque, 50, 50, overlap), -0.5 * crr * f_el * r_star);
+}
+
 TEST(RollingResistance, ConstantTorqueWaitsForTheCollisionTime) {
   // Fresh contact: within the gate the spin is not resisted.
   const Material m = test_material(0.5, 0.0, 0.3, 1e8);

@@ -165,7 +165,7 @@ TEST(DemScenario, UnknownReferencesAndModelsAreRefused) {
             std::string::npos);
   const std::string model = variant("rolling = \"epsd\"", "rolling = \"sticky\"");
   EXPECT_EQ(error_of(model), "case.toml:7: models.rolling: unknown rolling model 'sticky' "
-                             "(choices: none, constant_torque, epsd)");
+                             "(choices: none, constant_torque, epsd, cdt)");
   EXPECT_NE(error_of(variant("kind = \"random\"", "kind = \"rain\"")).find("insert[0].kind"),
             std::string::npos);
 }

@@ -16,6 +16,11 @@ struct ContactGeometry {
   Vec3 relative_velocity;       // velocity of i's material point at the contact minus j's
   Vec3 rolling_velocity;        // relative rolling velocity used for the resistance direction
   Vec3 relative_omega;          // omega_i - omega_j
+  // LIGGGHTS' cdt rolling takes its direction from omega_i - omega_j between particles but from
+  // omega_i alone against a wall (the wall's own turning is ignored there), and its lever is R*
+  // between particles and R - delta/2 against a wall.
+  Vec3 cdt_spin;
+  double cdt_lever_m = 0.0;
 };
 
 // Per-contact state carried between steps. Orientation: from i to j.

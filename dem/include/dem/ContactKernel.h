@@ -24,7 +24,8 @@ namespace plowshare::dem {
   const Vec3& n = g.normal;
   const double sqrt_rd = std::sqrt(g.effective_radius_m * g.overlap_m);
   const double vn = dot(g.relative_velocity, n);  // > 0 while approaching
-  double fn = HertzNormal::elastic_force_n(c, sqrt_rd, g.overlap_m);
+  const double elastic_fn = HertzNormal::elastic_force_n(c, sqrt_rd, g.overlap_m);
+  double fn = elastic_fn;
   const bool damped = m.damping != DampingModel::none;
   const double root_rd_m = damped ? std::sqrt(sqrt_rd * g.effective_mass_kg) : 0.0;
   if (damped) fn += RestitutionDashpot::normal_coefficient(c, root_rd_m) * vn;
@@ -48,6 +49,8 @@ namespace plowshare::dem {
     else if (m.rolling == RollingModel::epsd)
       out.couple_on_i = EpsdRolling::couple(c, m.epsd, sqrt_rd, fn_abs, g.effective_radius_m, n,
                                             g.relative_omega, dt_s, state.rolling_nm);
+    else if (m.rolling == RollingModel::cdt)
+      out.couple_on_i = CdtRolling::couple(c, elastic_fn, n, g.cdt_spin, g.cdt_lever_m);
   }
   state.age_s += dt_s;
   return out;

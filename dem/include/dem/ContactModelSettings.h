@@ -9,7 +9,7 @@ namespace plowshare::dem {
 enum class NormalModel { none, hertz };
 enum class DampingModel { none, restitution_paper, restitution_exact };
 enum class TangentialModel { none, mindlin };
-enum class RollingModel { none, constant_torque, epsd };
+enum class RollingModel { none, constant_torque, epsd, cdt };
 enum class CohesionModel { none };
 
 // Parameters of the constant directional torque model (the paper's engine).

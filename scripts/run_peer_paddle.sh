@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The rotating-paddle benchmark in both engines, back to back, on the same settled bed:
+# bench/dem_paddle_bench settles N spheres, times our engine (with and without the paddle) and
+# writes the bed, blade and numbers; LIGGGHTS then runs bench/peer/paddle.in from that bed.
+#   bash scripts/setup.sh --peer && bash scripts/build.sh
+#   bash scripts/run_peer_paddle.sh [N=20000] [timed_steps=1000] [WORK_DIR]
+# Prints one line per engine and thread/rank count: particle-steps per second.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+n="${1:-20000}"
+steps="${2:-1000}"
+work="${3:-$root/out/peer_paddle_$n}"
+for tool in liggghts mpirun; do
+  command -v "$tool" > /dev/null || { echo "run_peer_paddle.sh: $tool missing: bash scripts/setup.sh --peer" >&2; exit 1; }
+done
+mkdir -p "$work"
+"$root/build/release/bench/dem_paddle_bench" "$n" spheres "$steps" 1,2 0.3 "$work"
+cp "$root/bench/peer/paddle.in" "$work/paddle.in"
+cd "$work"
+for np in 1 2; do
+  mpi=(mpirun --oversubscribe -np "$np")
+  if [ "$(id -u)" = 0 ]; then mpi=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
+  # LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
+  "${mpi[@]}" liggghts -in paddle.in -log "log.paddle.np$np" -nocite > "log.paddle.np$np.screen" 2>&1
+  # The last "Loop time" is the timed run (the first is the 200-step warm-up).
+  grep "Loop time" "log.paddle.np$np" | tail -n 1 | awk -v np="$np" '{
+    secs = $4; steps = $9; atoms = $12;
+    printf "liggghts ranks %d steps %d atoms %d seconds %.3f sphere_steps_per_s %.4g\n", np, steps, atoms, secs, atoms * steps / secs }'
+done
