@@ -121,6 +121,7 @@ void Hdf5Output::on_start(const Simulation& sim) {
     add_series(g + "/angle", "rad", 1);
     add_series(g + "/contacts", "1", 1);
   }
+  write_mesh_surfaces(sim);
   const auto& templates = sim.clump_templates();
   if (!templates.empty()) {
     // Member spheres of each template in its principal frame: with a clump's position and
@@ -205,6 +206,76 @@ void Hdf5Output::flush_series() {
   buffered_rows_ = 0;
 }
 
+void Hdf5Output::write_mesh_surfaces(const Simulation& sim) {
+  const auto& meshes = sim.settings().meshes;
+  if (meshes.empty()) return;
+  const hid_t root = H5Gcreate2(file_, "/meshes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (std::size_t m = 0; m < meshes.size(); ++m) {
+    const MeshWallSettings& ms = meshes[m];
+    const hid_t g = H5Gcreate2(root, ms.name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    write_string_attribute(g, "description",
+                           "the mesh wall in its rest frame (vertices as given); the force maps "
+                           "of the snapshots and of /final are per triangle of this surface");
+    std::vector<double> v(3 * ms.vertices_m.size());
+    for (std::size_t k = 0; k < ms.vertices_m.size(); ++k)
+      v[3 * k] = ms.vertices_m[k].x, v[3 * k + 1] = ms.vertices_m[k].y, v[3 * k + 2] = ms.vertices_m[k].z;
+    std::vector<std::uint32_t> t(3 * ms.triangles.size());
+    for (std::size_t k = 0; k < ms.triangles.size(); ++k)
+      for (int c = 0; c < 3; ++c) t[3 * k + c] = ms.triangles[k][c];
+    write_array(g, "vertices_m", H5T_NATIVE_DOUBLE, v.data(), ms.vertices_m.size(), 3, "m");
+    write_array(g, "triangles", H5T_NATIVE_UINT32, t.data(), ms.triangles.size(), 3, "1");
+    const bool patches = ms.face_patch.size() == ms.triangles.size() && !ms.triangles.empty();
+    if (patches) {
+      std::vector<std::uint32_t> patch(ms.face_patch.begin(), ms.face_patch.end());
+      write_array(g, "patch", H5T_NATIVE_UINT32, patch.data(), patch.size(), 1, "1");
+      std::string names;
+      for (const auto& name : ms.patch_names) names += (names.empty() ? "" : ",") + name;
+      write_string_attribute(g, "patch_names", names);
+    }
+    H5Gclose(g);
+    mesh_shapes_.push_back({ms.name, ms.vertices_m.size(), ms.triangles.size(), patches});
+    MapBase base{sim.triangle_force_sum(m), sim.triangle_torque_sum(m), sim.triangle_force_evaluations()};
+    map_at_start_.push_back(base);
+    map_at_snapshot_.push_back(std::move(base));
+  }
+  H5Gclose(root);
+}
+
+void Hdf5Output::write_force_maps(const Simulation& sim, std::int64_t group, bool whole_run) {
+  if (mesh_shapes_.empty()) return;
+  const hid_t root = H5Gcreate2(hid_t(group), "meshes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (std::size_t m = 0; m < mesh_shapes_.size(); ++m) {
+    MapBase& base = whole_run ? map_at_start_[m] : map_at_snapshot_[m];
+    const auto& force = sim.triangle_force_sum(m);
+    const auto& torque = sim.triangle_torque_sum(m);
+    const std::uint64_t evaluations = sim.triangle_force_evaluations() - base.evaluations;
+    const double per = evaluations > 0 ? 1.0 / double(evaluations) : 0.0;
+    const std::size_t n = force.size();
+    std::vector<double> f(3 * n), t(3 * n), magnitude(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3 fk = (force[k] - base.force[k]) * per, tk = (torque[k] - base.torque[k]) * per;
+      f[3 * k] = fk.x, f[3 * k + 1] = fk.y, f[3 * k + 2] = fk.z;
+      t[3 * k] = tk.x, t[3 * k + 1] = tk.y, t[3 * k + 2] = tk.z;
+      magnitude[k] = norm(fk);
+    }
+    const hid_t g = H5Gcreate2(root, mesh_shapes_[m].name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    write_string_attribute(g, "description",
+                           whole_run ? "per triangle of /meshes/<name>: mean over the whole run"
+                                     : "per triangle of /meshes/<name>: mean over the force "
+                                       "evaluations since the previous snapshot");
+    write_double_attribute(g, "force_evaluations", double(evaluations));
+    write_array(g, "mean_force_n", H5T_NATIVE_DOUBLE, f.data(), n, 3,
+                "N (exerted by the particles, in the mesh's rest frame)");
+    write_array(g, "mean_force_magnitude_n", H5T_NATIVE_DOUBLE, magnitude.data(), n, 1, "N");
+    write_array(g, "mean_torque_nm", H5T_NATIVE_DOUBLE, t.data(), n, 3,
+                "N m (r x F about the mesh load's torque reference, global frame, rolling "
+                "couples excluded)");
+    H5Gclose(g);
+    if (!whole_run) base = {force, torque, sim.triangle_force_evaluations()};
+  }
+  H5Gclose(root);
+}
+
 void Hdf5Output::write_state(const Simulation& sim, const std::string& group_path) {
   const ParticleStore& p = sim.particles();
   const std::size_t n = p.size();
@@ -264,6 +335,7 @@ void Hdf5Output::write_state(const Simulation& sim, const std::string& group_pat
     write_array(cg, "family", H5T_NATIVE_UINT32, b.family.data(), nb, 1, "1");
     H5Gclose(cg);
   }
+  write_force_maps(sim, g, group_path == "/final");
   H5Gclose(g);
   snapshots_.push_back({group_path, sim.time_s(), n});
 }
@@ -332,7 +404,37 @@ void Hdf5Output::write_xdmf() const {
     out << "    </Attribute>\n";
     out << "   </Grid>\n";
   }
-  out << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  out << "  </Grid>\n";
+  // Each mesh: its rest-frame surface coloured by the force map of every snapshot interval.
+  for (const auto& shape : mesh_shapes_) {
+    const std::string surface = file + ":/meshes/" + shape.name;
+    out << "  <Grid Name=\"mesh " << shape.name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const auto& s : snapshots_) {
+      const std::string map = file + ":" + s.group + "/meshes/" + shape.name;
+      out << "   <Grid Name=\"" << s.group << "\" GridType=\"Uniform\">\n"
+          << "    <Time Value=\"" << s.time_s << "\"/>\n"
+          << "    <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << shape.triangles << "\">\n"
+          << "     <DataItem Dimensions=\"" << shape.triangles << " 3\" NumberType=\"UInt\" Precision=\"4\" Format=\"HDF\">"
+          << surface << "/triangles</DataItem>\n    </Topology>\n"
+          << "    <Geometry GeometryType=\"XYZ\">\n"
+          << "     <DataItem Dimensions=\"" << shape.vertices << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+          << surface << "/vertices_m</DataItem>\n    </Geometry>\n";
+      auto cell = [&](const char* name, int cols, const std::string& path) {
+        out << "    <Attribute Name=\"" << name << "\" AttributeType=\"" << (cols == 3 ? "Vector" : "Scalar")
+            << "\" Center=\"Cell\">\n     <DataItem Dimensions=\"" << shape.triangles;
+        if (cols > 1) out << " " << cols;
+        out << "\" NumberType=\"" << (std::string(name) == "patch" ? "UInt\" Precision=\"4" : "Float\" Precision=\"8")
+            << "\" Format=\"HDF\">" << path << "</DataItem>\n    </Attribute>\n";
+      };
+      cell("mean_force_n", 3, map + "/mean_force_n");
+      cell("mean_force_magnitude_n", 1, map + "/mean_force_magnitude_n");
+      cell("mean_torque_nm", 3, map + "/mean_torque_nm");
+      if (shape.patches) cell("patch", 1, surface + "/patch");
+      out << "   </Grid>\n";
+    }
+    out << "  </Grid>\n";
+  }
+  out << " </Domain>\n</Xdmf>\n";
   out.close();
   std::filesystem::rename(xdmf.string() + ".tmp", xdmf);
 }

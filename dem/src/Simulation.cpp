@@ -113,6 +113,7 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
     sim.mesh_servo_direction_.push_back(servo_direction);
     sim.meshes_.push_back(std::move(geometry.value()));
     sim.triangle_force_sum_.emplace_back(ms.triangles.size(), Vec3{});
+    sim.triangle_torque_sum_.emplace_back(ms.triangles.size(), Vec3{});
     sim.settings_.meshes[m] = ms;
   }
   const std::size_t n_meshes = settings.meshes.size();
@@ -266,6 +267,7 @@ void Simulation::advance_mesh_motions(double t_s, double dt_s) {
 
 void Simulation::reset_triangle_forces() {
   for (auto& t : triangle_force_sum_) std::fill(t.begin(), t.end(), Vec3{});
+  for (auto& t : triangle_torque_sum_) std::fill(t.begin(), t.end(), Vec3{});
   triangle_force_evaluations_ = 0;
 }
 

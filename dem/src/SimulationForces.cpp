@@ -110,9 +110,9 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   const double r = p.radius[i];
   MeshContactSlot* slots = const_cast<MeshContactSlot*>(&p.mesh_slots[i * kMeshSlots]);
   std::uint8_t seen = 0;
-  auto& query = mesh_query_[tid];
-  auto& candidates = mesh_candidates_[tid];
-  auto& contributions = triangle_contributions_[tid];
+  auto& query = mesh_scratch_[tid].triangles_in_reach;
+  auto& candidates = mesh_scratch_[tid].candidates;
+  auto& contributions = mesh_scratch_[tid].contributions;
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     const MeshWallSettings& ms = settings_.meshes[m];
     const bool moving = mesh_moving_[m];
@@ -170,11 +170,13 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       t += cross(g.lever_i, lever_force) + out.couple_on_i;
       mesh_force[m] -= out.force_on_i;
       mesh_torque[m] -= cross(contact - mesh_reference_[m], lever_force) + out.couple_on_i;
-      mesh_force_torque[m] -= cross(contact - mesh_reference_[m], out.force_on_i);
+      const Vec3 force_torque = cross(contact - mesh_reference_[m], out.force_on_i);
+      mesh_force_torque[m] -= force_torque;
       ++mesh_count[m];
       // Force maps live on the surface: a moving mesh's triangle forces in its rest frame.
-      contributions.push_back(
-          {std::uint32_t(m), k.triangle, moving ? mesh_rotation_[m].apply_inverse(-out.force_on_i) : -out.force_on_i});
+      contributions.push_back({std::uint32_t(m), k.triangle,
+                               moving ? mesh_rotation_[m].apply_inverse(-out.force_on_i) : -out.force_on_i,
+                               -force_torque});
     }
   }
   for (int s = 0; s < kMeshSlots; ++s) {
@@ -229,21 +231,23 @@ void Simulation::compute_forces(double history_dt_s) {
   update_mesh_kinematics(t_now);
   const int t_count = active_threads_;
   if (n_meshes > 0) {
-    mesh_query_.resize(std::size_t(t_count));
-    mesh_candidates_.resize(std::size_t(t_count));
-    triangle_contributions_.resize(std::size_t(t_count));
+    mesh_scratch_.resize(std::size_t(t_count));
     for (int t = 0; t < t_count; ++t) {
-      mesh_candidates_[t].resize(32);
-      triangle_contributions_[t].clear();
+      mesh_scratch_[t].candidates.resize(32);
+      mesh_scratch_[t].contributions.clear();
     }
   }
-  thread_mesh_force_.assign(std::size_t(t_count) * n_meshes, {});
-  thread_mesh_torque_.assign(std::size_t(t_count) * n_meshes, {});
-  thread_mesh_count_.assign(std::size_t(t_count) * n_meshes, 0);
-  thread_mesh_force_torque_.assign(std::size_t(t_count) * n_meshes, {});
-  thread_wall_force_.assign(std::size_t(t_count) * n_walls, {});
-  thread_wall_torque_.assign(std::size_t(t_count) * n_walls, {});
-  thread_wall_count_.assign(std::size_t(t_count) * n_walls, 0);
+  const std::size_t mesh_vec_stride = thread_stride<Vec3>(n_meshes);
+  const std::size_t mesh_count_stride = thread_stride<unsigned>(n_meshes);
+  const std::size_t wall_vec_stride = thread_stride<Vec3>(n_walls);
+  const std::size_t wall_count_stride = thread_stride<unsigned>(n_walls);
+  thread_mesh_force_.assign(std::size_t(t_count) * mesh_vec_stride, {});
+  thread_mesh_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
+  thread_mesh_count_.assign(std::size_t(t_count) * mesh_count_stride, 0);
+  thread_mesh_force_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
+  thread_wall_force_.assign(std::size_t(t_count) * wall_vec_stride, {});
+  thread_wall_torque_.assign(std::size_t(t_count) * wall_vec_stride, {});
+  thread_wall_count_.assign(std::size_t(t_count) * wall_count_stride, 0);
   thread_counts_.assign(std::size_t(t_count) * 3, 0);
   const auto& rows = neighbors_.row_start();
   const auto& partner = neighbors_.partner();
@@ -265,16 +269,16 @@ void Simulation::compute_forces(double history_dt_s) {
       p.force[i] = {};
       p.torque[i] = {};
     }
-    Vec3* wf = thread_wall_force_.data() + tid * n_walls;
-    Vec3* wt = thread_wall_torque_.data() + tid * n_walls;
-    unsigned* wc = thread_wall_count_.data() + tid * n_walls;
+    Vec3* wf = thread_wall_force_.data() + tid * wall_vec_stride;
+    Vec3* wt = thread_wall_torque_.data() + tid * wall_vec_stride;
+    unsigned* wc = thread_wall_count_.data() + tid * wall_count_stride;
     std::size_t pp_contacts = 0;
     std::size_t overflow = 0;
     std::size_t mesh_overflow = 0;
-    Vec3* mf = thread_mesh_force_.data() + tid * n_meshes;
-    Vec3* mt = thread_mesh_torque_.data() + tid * n_meshes;
-    unsigned* mc = thread_mesh_count_.data() + tid * n_meshes;
-    Vec3* mft = thread_mesh_force_torque_.data() + tid * n_meshes;
+    Vec3* mf = thread_mesh_force_.data() + tid * mesh_vec_stride;
+    Vec3* mt = thread_mesh_torque_.data() + tid * mesh_vec_stride;
+    unsigned* mc = thread_mesh_count_.data() + tid * mesh_count_stride;
+    Vec3* mft = thread_mesh_force_torque_.data() + tid * mesh_vec_stride;
     for (std::uint32_t i = b0; i < b1; ++i) {
       Vec3 fi{};
       Vec3 ti{};
@@ -356,9 +360,9 @@ void Simulation::compute_forces(double history_dt_s) {
   for (std::size_t w = 0; w < n_walls; ++w) {
     WallLoad load;
     for (int t = 0; t < t_count; ++t) {
-      load.force_n += thread_wall_force_[t * n_walls + w];
-      load.torque_nm += thread_wall_torque_[t * n_walls + w];
-      load.contacts += thread_wall_count_[t * n_walls + w];
+      load.force_n += thread_wall_force_[t * wall_vec_stride + w];
+      load.torque_nm += thread_wall_torque_[t * wall_vec_stride + w];
+      load.contacts += thread_wall_count_[t * wall_count_stride + w];
     }
     wall_contacts_ += load.contacts;
     wall_loads_[w] = load;
@@ -368,17 +372,20 @@ void Simulation::compute_forces(double history_dt_s) {
   for (std::size_t m = 0; m < n_meshes; ++m) {
     WallLoad load;
     for (int t = 0; t < t_count; ++t) {
-      load.force_n += thread_mesh_force_[t * n_meshes + m];
-      load.torque_nm += thread_mesh_torque_[t * n_meshes + m];
-      load.force_torque_nm += thread_mesh_force_torque_[t * n_meshes + m];
-      load.contacts += thread_mesh_count_[t * n_meshes + m];
+      load.force_n += thread_mesh_force_[t * mesh_vec_stride + m];
+      load.torque_nm += thread_mesh_torque_[t * mesh_vec_stride + m];
+      load.force_torque_nm += thread_mesh_force_torque_[t * mesh_vec_stride + m];
+      load.contacts += thread_mesh_count_[t * mesh_count_stride + m];
     }
     mesh_contacts_ += load.contacts;
     mesh_loads_[m] = load;
   }
   if (n_meshes > 0) {
     for (int t = 0; t < t_count; ++t) {
-      for (const auto& c : triangle_contributions_[t]) triangle_force_sum_[c.mesh][c.triangle] += c.force;
+      for (const auto& c : mesh_scratch_[t].contributions) {
+        triangle_force_sum_[c.mesh][c.triangle] += c.force;
+        triangle_torque_sum_[c.mesh][c.triangle] += c.torque;
+      }
     }
     ++triangle_force_evaluations_;
   }

@@ -77,6 +77,59 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Hdf5Output, WritesMeshSurfacesAndTheirForceMaps) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_mesh_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  // One sphere at rest on a floor of two triangles, at its static overlap: every force
+  // evaluation puts its weight on the floor.
+  const Material m = test::test_material(0.5, 0.5, 0.0, 1e8);
+  const double r = 2e-3, weight = test::sphere_mass(m, r) * 9.81;
+  const double delta = test::resting_overlap(test::effective_youngs(m), r, weight);
+  SimulationSettings s;
+  s.materials = {m};
+  s.particles = {test::sphere({0.01, 0.02, r - delta}, r)};
+  MeshWallSettings floor;
+  floor.name = "floor";
+  floor.vertices_m = {{-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0.05, 0.05, 0}, {-0.05, 0.05, 0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  floor.face_patch = {0, 1};
+  floor.patch_names = {"right", "left"};
+  s.meshes = {floor};
+  s.time_step_s = 1e-5;
+  Simulation sim = test::make_simulation(s);
+  auto out = Hdf5Output::create({path, 4});
+  ASSERT_TRUE(out.ok()) << out.error();
+  auto run = RunController::create({0.004, 0.001, 0.002, 0.0, ""}).value();
+  run.add_observer(out.value().get());
+  ASSERT_FALSE(run.run(sim).has_value());
+  out.value().reset();
+
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(read_doubles(f, "/meshes/floor/vertices_m").size(), 12u);
+  // The sphere sits over triangle 1 (x < y): all of the weight is on it, none on triangle 0.
+  for (const char* group : {"/snapshots/000001/meshes/floor", "/final/meshes/floor"}) {
+    const auto force = read_doubles(f, (std::string(group) + "/mean_force_n").c_str());
+    ASSERT_EQ(force.size(), 6u) << group;
+    EXPECT_NEAR(force[2], 0.0, 1e-12 * weight) << group;
+    EXPECT_NEAR(force[5] / -weight, 1.0, 1e-3) << group;
+    const auto torque = read_doubles(f, (std::string(group) + "/mean_torque_nm").c_str());
+    ASSERT_EQ(torque.size(), 6u);
+    // r x F about the origin of a downward weight at (0.01, 0.02): (-0.02 W, 0.01 W, 0).
+    EXPECT_NEAR(torque[3] / (-0.02 * weight), 1.0, 2e-3) << group;
+    EXPECT_NEAR(torque[4] / (0.01 * weight), 1.0, 2e-3) << group;
+  }
+  H5Fclose(f);
+  std::ifstream x((dir / "run.xdmf").string());
+  std::stringstream text;
+  text << x.rdbuf();
+  EXPECT_NE(text.str().find("Grid Name=\"mesh floor\""), std::string::npos);
+  EXPECT_NE(text.str().find("run.h5:/snapshots/000001/meshes/floor/mean_force_n"), std::string::npos);
+  EXPECT_NE(text.str().find("run.h5:/meshes/floor/patch"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace plowshare::dem
 

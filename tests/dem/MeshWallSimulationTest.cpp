@@ -199,5 +199,47 @@ TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
   EXPECT_NEAR(gain / work, 1.0, 0.02) << work;
 }
 
+TEST(MeshWallSimulation, PaddleTorqueIsTheSumOfRCrossFOverItsTriangles) {
+  // With friction, damping and rolling resistance: the per-triangle r x F, summed over the
+  // triangles, is the mesh's torque from its contact forces, step by step; the reported torque
+  // differs from it by the rolling couples only.
+  Material mat = test_material(0.5, 0.5, 0.2, 1e7);
+  SimulationSettings s;
+  s.materials = {mat};
+  s.time_step_s = 1e-6;
+  s.walls = {test::box_wall({-0.03, -0.015, -0.03}, {0.03, 0.015, 0.03}, false)};
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 6; ++k) {
+        const Vec3 x{-0.0235 + 0.0094 * i, -0.009 + 0.009 * j, -0.0235 + 0.0094 * k};
+        if (std::abs(x.z) < 0.006 && std::abs(x.x) < 0.02) continue;
+        s.particles.push_back(sphere(x, kR));
+      }
+  MeshWallSettings blade = paddle({0, 0, 0}, {0.02, 0.012, 0.002});
+  RotationProfile spin;
+  spin.axis = {0, 1, 0};
+  spin.ramp_time_s = 0.002;
+  spin.final_omega_rad_s = 40.0;
+  blade.rotation = spin;
+  s.meshes = {blade};
+  Simulation sim = test::make_simulation(s);
+  sim.reset_triangle_forces();
+  Vec3 from_forces{}, reported{};
+  std::size_t touches = 0;
+  for (int k = 0; k < 20000; ++k) {
+    sim.step();
+    from_forces += sim.mesh_loads()[0].force_torque_nm;
+    reported += sim.mesh_loads()[0].torque_nm;
+    touches += sim.mesh_loads()[0].contacts;
+  }
+  Vec3 triangles{};
+  for (const Vec3& t : sim.triangle_torque_sum(0)) triangles += t;
+  ASSERT_GT(touches, 1000u);
+  ASSERT_GT(std::abs(from_forces.y), 0.0);
+  EXPECT_NEAR(norm(triangles - from_forces) / norm(from_forces), 0.0, 1e-12);
+  // The rolling couples are part of the reported torque, and not negligible here.
+  EXPECT_GT(std::abs(reported.y - from_forces.y), 1e-3 * std::abs(from_forces.y));
+}
+
 }  // namespace
 }  // namespace plowshare::dem

@@ -7,6 +7,7 @@
 
 #include "dem/Observer.h"
 #include "dem/Result.h"
+#include "dem/Vec3.h"
 
 namespace plowshare::dem {
 
@@ -16,7 +17,9 @@ struct Hdf5OutputSettings {
 };
 
 // Writes the layout of docs/dem-output.md: /timeseries/* (one row per sample, unit attributes),
-// /snapshots/<index>/* (particle state sorted by id) and /final/* (always written on finish).
+// /snapshots/<index>/* (particle state sorted by id, and each mesh's force map over the interval
+// since the previous snapshot), /final/* (always written on finish; its force maps are means over
+// the whole run) and /meshes/<name>/* (the surfaces the force maps are drawn on).
 // The file is flushed at every snapshot and every flush_every_samples samples, so an
 // interrupted run leaves a readable file up to the last flush.
 class Hdf5Output : public Observer {
@@ -43,6 +46,8 @@ class Hdf5Output : public Observer {
   void flush_series();
   void write_state(const Simulation& sim, const std::string& group);
   void write_xdmf() const;
+  void write_mesh_surfaces(const Simulation& sim);
+  void write_force_maps(const Simulation& sim, std::int64_t group, bool whole_run);
 
   Hdf5OutputSettings settings_;
   std::int64_t file_ = -1;
@@ -55,6 +60,19 @@ class Hdf5Output : public Observer {
     std::size_t count;
   };
   std::vector<SnapshotRecord> snapshots_;
+  // Triangle force and torque sums at the start and at the previous snapshot: force maps are
+  // differences of the engine's running sums, so no other observer's reading is disturbed.
+  struct MapBase {
+    std::vector<Vec3> force, torque;
+    std::uint64_t evaluations = 0;
+  };
+  std::vector<MapBase> map_at_start_, map_at_snapshot_;
+  struct MeshShape {
+    std::string name;
+    std::size_t vertices = 0, triangles = 0;
+    bool patches = false;
+  };
+  std::vector<MeshShape> mesh_shapes_;
   std::uint64_t last_snapshot_step_ = UINT64_MAX;
   bool finished_ = false;
   std::string error_;

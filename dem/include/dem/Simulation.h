@@ -75,6 +75,11 @@ class Simulation {
   // triangle_force_evaluations() for the mean: a force map over an output interval).
   const std::vector<WallLoad>& mesh_loads() const { return mesh_loads_; }
   const std::vector<Vec3>& triangle_force_sum(std::size_t mesh) const { return triangle_force_sum_.at(mesh); }
+  // Per triangle, r x F of the particles' contact forces on it about the mesh load's torque
+  // reference, in the global frame, summed like the forces (its component along a rotation axis
+  // is the triangle's share of the torque about that axis; rolling couples are not included, so
+  // the triangles add up to mesh_loads().force_torque_nm).
+  const std::vector<Vec3>& triangle_torque_sum(std::size_t mesh) const { return triangle_torque_sum_.at(mesh); }
   std::uint64_t triangle_force_evaluations() const { return triangle_force_evaluations_; }
   void reset_triangle_forces();
   double mesh_angle_rad(std::size_t mesh) const;
@@ -163,16 +168,29 @@ class Simulation {
   void advance_mesh_motions(double t_s, double dt_s);
   std::vector<Vec3> mesh_reference_;
   std::vector<std::vector<Vec3>> triangle_force_sum_;
+  std::vector<std::vector<Vec3>> triangle_torque_sum_;
   std::uint64_t triangle_force_evaluations_ = 0;
   // Per thread, reused every step: the grid query, the candidate contacts, the mesh loads and
   // the per-triangle contributions (reduced in thread order, so sums are deterministic).
   struct TriangleContribution {
     std::uint32_t mesh, triangle;
-    Vec3 force;
+    Vec3 force;   // rest frame
+    Vec3 torque;  // global frame, about the torque reference
   };
-  std::vector<std::vector<std::uint32_t>> mesh_query_;
-  std::vector<std::vector<MeshContactCandidate>> mesh_candidates_;
-  std::vector<std::vector<TriangleContribution>> triangle_contributions_;
+  // One cache line or more per thread: the vectors' own size fields change for every particle
+  // (the grid query clears and refills), and two threads on one line would thrash it.
+  struct alignas(64) MeshThreadScratch {
+    std::vector<std::uint32_t> triangles_in_reach;
+    std::vector<MeshContactCandidate> candidates;
+    std::vector<TriangleContribution> contributions;
+  };
+  std::vector<MeshThreadScratch> mesh_scratch_;
+  // Per-thread blocks of the load arrays below start this many elements apart, so that no two
+  // threads write the same cache line (the gap after each block is at least 64 bytes).
+  template <class T>
+  static constexpr std::size_t thread_stride(std::size_t n) {
+    return n + (64 + sizeof(T) - 1) / sizeof(T);
+  }
   std::vector<Vec3> thread_mesh_force_;
   std::vector<Vec3> thread_mesh_torque_;
   std::vector<unsigned> thread_mesh_count_;
