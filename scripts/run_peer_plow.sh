@@ -2,13 +2,15 @@
 # The LIGGGHTS peer plow case, side by side: LIGGGHTS and our engine turn the same blade in the
 # same bed, from the same settled state.
 #   bash scripts/setup.sh --peer && bash scripts/build.sh
-#   bash scripts/run_peer_plow.sh [WORK_DIR]     (about 15 minutes on 2 cores)
+#   bash scripts/run_peer_plow.sh [WORK_DIR]     (about 20 minutes on 2 cores)
 # 1. gen_init.py drum 50000 (shared/peers/liggghts), LIGGGHTS settles it (bench_plow.in, mode
 #    settle, 2 ranks) and writes the settled bed with velocities and spins;
-# 2. LIGGGHTS turns the plow for 0.2 s from its restart (mode run, 2 ranks);
+# 2. LIGGGHTS turns the plow for 0.2 s from its restart (mode run, 2 ranks), and again from the
+#    write_data file, which, like our start, has no tangential contact histories;
 # 3. our engine turns it from LIGGGHTS' settled bed (studies/dem/peer_plow/from_peer_settled.toml,
 #    LIGGGHTS' cdt rolling model);
-# 4. compare_peer_plow.py overlays the drive torques and prints the agreement figures.
+# 4. compare_peer_plow.py overlays the drive torques and prints the agreement figures against
+#    both LIGGGHTS runs (peer_plow_torque.png, peer_plow_torque_from_data.png).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 peer="${PEER_DIR:-$root/../shared/peers/liggghts}"
@@ -27,7 +29,14 @@ cp "$peer/bench_plow.in" bench_plow.in
 # LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
 "${mpi[@]}" liggghts -in bench_plow.in -var mode settle -var N 50000 -log log.settle -nocite > log.settle.screen 2>&1
 "${mpi[@]}" liggghts -in bench_plow.in -var mode run -var N 50000 -log log.run -nocite > log.run.screen 2>&1
+sed -e 's/^read_restart .*/read_data settled_drum_50000_cdt.data/' \
+    -e 's/^variable ftfile .*/variable ftfile index plow_ft_50000_cdt_from_data.txt/' \
+    bench_plow.in > bench_plow_from_data.in
+"${mpi[@]}" liggghts -in bench_plow_from_data.in -var mode run -var N 50000 -log log.run_from_data -nocite \
+  > log.run_from_data.screen 2>&1
 cp "$root/studies/dem/peer_plow/from_peer_settled.toml" from_peer_settled.toml
 "$root/build/release/design-study" dem from_peer_settled.toml --out "$work"
 /usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt.txt \
   peer_plow_torque.png 0
+/usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt_from_data.txt \
+  peer_plow_torque_from_data.png 0
