@@ -142,7 +142,8 @@ int main(int argc, char** argv) {
   RotationProfile spin;
   spin.origin_m = c;
   spin.axis = {0, 1, 0};
-  spin.ramp_time_s = 0.01;
+  // Spheres: full speed from the first step, as LIGGGHTS' move/mesh rotate in bench/peer/paddle.in.
+  spin.ramp_time_s = clumps ? 0.01 : 0.0;
   spin.final_omega_rad_s = 10.0;
   spin.start_time_s = 1e9;  // resting while the bed settles
   paddle.rotation = spin;

@@ -21,7 +21,10 @@ for np in 1 2; do
   mpi=(mpirun --oversubscribe -np "$np")
   if [ "$(id -u)" = 0 ]; then mpi=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
   # LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
-  "${mpi[@]}" liggghts -in paddle.in -log "log.paddle.np$np" -nocite > "log.paddle.np$np.screen" 2>&1
+  "${mpi[@]}" liggghts -in paddle.in -log "log.paddle.np$np" -nocite > "log.paddle.np$np.screen" 2>&1 ||
+    { echo "run_peer_paddle.sh: LIGGGHTS failed, see $PWD/log.paddle.np$np.screen" >&2; exit 1; }
+  grep -q "Loop time" "log.paddle.np$np" ||
+    { echo "run_peer_paddle.sh: no timed loop in $PWD/log.paddle.np$np" >&2; exit 1; }
   # The last "Loop time" is the timed run (the first is the 200-step warm-up).
   grep "Loop time" "log.paddle.np$np" | tail -n 1 | awk -v np="$np" '{
     secs = $4; steps = $9; atoms = $12;

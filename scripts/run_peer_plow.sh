@@ -22,18 +22,24 @@ done
 mpi=(mpirun --oversubscribe -np "$np")
 if [ "$(id -u)" = 0 ]; then mpi=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
 mkdir -p "$work"
+work="$(cd "$work" && pwd)"
+peer="$(cd "$peer" && pwd)"
 cd "$work"
+lmp() {  # lmp LOG args...: one LIGGGHTS run, its screen output in LOG.screen
+  local log=$1; shift
+  "${mpi[@]}" liggghts "$@" -log "$log" -nocite > "$log.screen" 2>&1 ||
+    { echo "run_peer_plow.sh: LIGGGHTS failed, see $work/$log.screen" >&2; exit 1; }
+}
 python3 "$peer/gen_init.py" drum 50000 init_drum_50000.data
 cp "$peer/results/plow.stl" plow.stl
 cp "$peer/bench_plow.in" bench_plow.in
 # LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
-"${mpi[@]}" liggghts -in bench_plow.in -var mode settle -var N 50000 -log log.settle -nocite > log.settle.screen 2>&1
-"${mpi[@]}" liggghts -in bench_plow.in -var mode run -var N 50000 -log log.run -nocite > log.run.screen 2>&1
+lmp log.settle -in bench_plow.in -var mode settle -var N 50000
+lmp log.run -in bench_plow.in -var mode run -var N 50000
 sed -e 's/^read_restart .*/read_data settled_drum_50000_cdt.data/' \
     -e 's/^variable ftfile .*/variable ftfile index plow_ft_50000_cdt_from_data.txt/' \
     bench_plow.in > bench_plow_from_data.in
-"${mpi[@]}" liggghts -in bench_plow_from_data.in -var mode run -var N 50000 -log log.run_from_data -nocite \
-  > log.run_from_data.screen 2>&1
+lmp log.run_from_data -in bench_plow_from_data.in -var mode run -var N 50000
 cp "$root/studies/dem/peer_plow/from_peer_settled.toml" from_peer_settled.toml
 "$root/build/release/design-study" dem from_peer_settled.toml --out "$work"
 /usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt.txt \

@@ -31,7 +31,7 @@ constexpr std::array kTable{
     ContactModelEntry{ContactSlot::rolling, "epsd", int(RollingModel::epsd),
                       "elastic-plastic rolling spring capped at Crr R* |F_n|", false, true},
     ContactModelEntry{ContactSlot::rolling, "cdt", int(RollingModel::cdt),
-                      "LIGGGHTS cdt: couple Crr F_elastic R* against the relative spin", false,
+                      "LIGGGHTS cdt: couple Crr F_elastic R* (R at walls) against the relative spin", false,
                       false},
     ContactModelEntry{ContactSlot::cohesion, "none", int(CohesionModel::none), "no cohesion",
                       false, false},

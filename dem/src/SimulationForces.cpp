@@ -25,7 +25,7 @@ inline ContactGeometry rigid_surface_contact(const ParticleStore& p, std::size_t
   g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
   g.relative_omega = p.omega[i] - omega_w;
   g.cdt_spin = p.omega[i];
-  g.cdt_lever_m = r - 0.5 * g.overlap_m;
+  g.cdt_lever_m = r;
   return g;
 }
 

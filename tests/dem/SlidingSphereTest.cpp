@@ -117,25 +117,53 @@ TEST(RollingResistance, CdtStoppingDistanceMatchesModel) {
   auto rs = resting_sphere(m, RollingModel::cdt);
   const double s = stopping_distance(rs.sim, v0, rs.lever_m);
   const double weight = test::sphere_mass(m, kR) * kG;
-  // LIGGGHTS cdt against a wall: Crr F_el (R - delta/2), no gate.
-  EXPECT_NEAR(s / predicted_distance(m, crr * weight * rs.lever_m, rs.lever_m, v0), 1.0, 0.02);
+  // LIGGGHTS cdt against a wall: Crr F_el R, no gate.
+  EXPECT_NEAR(s / predicted_distance(m, crr * weight * kR, rs.lever_m, v0), 1.0, 0.02);
+}
+
+TEST(RollingResistance, CdtAgainstAWallUsesTheElasticForceAndTheFullRadius) {
+  // Deeply pressed (delta = 5 % of R, so R and R - delta/2 differ by 2.5 %) and approaching
+  // (the dashpot adds to |F_n| but not to cdt's force); spin has a part along the normal, which
+  // cdt drops from the couple but keeps in |w|.
+  const double crr = 0.2, delta = 0.05 * kR, vn = 0.05;
+  const Material m = test_material(0.5, 0.0, crr, 1e8);
+  SimulationSettings s;
+  s.materials = {m};
+  s.models.rolling = RollingModel::cdt;
+  s.gravity_m_s2 = {};
+  s.walls = {test::floor_plane()};
+  const Vec3 w{0, 30, 40};
+  s.particles = {sphere({0, 0, kR - delta}, kR, {0, 0, -vn}, w)};
+  s.time_step_s = 1e-10;
+  Simulation sim = test::make_simulation(s);
+  sim.step();
+  const double f_el = 4.0 / 3.0 * test::effective_youngs(m) * std::sqrt(kR) * std::pow(delta, 1.5);
+  // Couple -Crr F_el R w/|w| without its z part: (0, -Crr F_el R 30/50, 0).
+  EXPECT_NEAR(sim.particles().torque[0].y / (-crr * f_el * kR * 30.0 / 50.0), 1.0, 1e-3);
+  EXPECT_NEAR(sim.particles().torque[0].z, 0.0, 1e-9 * crr * f_el * kR);
 }
 
 // Two pressed spheres on the x axis, frictionless, spinning about y at omega_i and omega_j.
 // Returns the y torque on the first after one step.
-double pair_spin_torque(RollingModel rolling, double omega_i, double omega_j, double overlap_m) {
+Vec3 pair_spin_torques(RollingModel rolling, Vec3 omega_i, Vec3 omega_j, double overlap_m,
+                       Vec3* torque_j = nullptr) {
   const Material m = test_material(0.5, 0.0, 0.2, 1e8);
   SimulationSettings s;
   s.materials = {m};
   s.models.rolling = rolling;
   s.models.constant_torque.wait_collision_time = false;
   s.gravity_m_s2 = {};
-  s.particles = {sphere({0, 0, 0}, kR, {}, {0, omega_i, 0}),
-                 sphere({2 * kR - overlap_m, 0, 0}, kR, {}, {0, omega_j, 0})};
-  s.time_step_s = 1e-9;
+  // Approaching: the dashpot adds to |F_n|, not to cdt's elastic force.
+  s.particles = {sphere({0, 0, 0}, kR, {0.02, 0, 0}, omega_i),
+                 sphere({2 * kR - overlap_m, 0, 0}, kR, {-0.02, 0, 0}, omega_j)};
+  s.time_step_s = 1e-10;
   Simulation sim = test::make_simulation(s);
   sim.step();
-  return sim.particles().torque[0].y;
+  if (torque_j) *torque_j = sim.particles().torque[1];
+  return sim.particles().torque[0];
+}
+double pair_spin_torque(RollingModel rolling, double omega_i, double omega_j, double overlap_m) {
+  return pair_spin_torques(rolling, {0, omega_i, 0}, {0, omega_j, 0}, overlap_m).y;
 }
 
 TEST(RollingResistance, CdtResistsTheRelativeSpinWithTheEffectiveRadius) {
@@ -149,8 +177,15 @@ TEST(RollingResistance, CdtResistsTheRelativeSpinWithTheEffectiveRadius) {
               1e-3);
   // Turning together is no relative spin for cdt...
   EXPECT_NEAR(pair_spin_torque(RollingModel::cdt, 50, 50, overlap), 0.0, 1e-6 * crr * f_el * r_star);
-  // ...but the paper engine's direction, from the surface velocities, resists it.
-  EXPECT_LT(pair_spin_torque(RollingModel::constant_torque, 50, 50, overlap), -0.5 * crr * f_el * r_star);
+  // ...but the paper engine's direction, from the surface velocities, resists it with about
+  // Crr |F_n| R (its lever is centre to contact point, |F_n| includes the dashpot).
+  EXPECT_LT(pair_spin_torque(RollingModel::constant_torque, 50, 50, overlap), -1.5 * crr * f_el * r_star);
+  // The couple on j is the opposite one; spin along the normal (x) counts in |w| only.
+  Vec3 on_j;
+  const Vec3 on_i = pair_spin_torques(RollingModel::cdt, {30, 40, 0}, {-30, -40, 0}, overlap, &on_j);
+  EXPECT_NEAR(on_i.y / (-crr * f_el * r_star * 0.8), 1.0, 1e-3);
+  EXPECT_NEAR(on_i.x, 0.0, 1e-9 * crr * f_el * r_star);
+  EXPECT_NEAR(on_j.y / -on_i.y, 1.0, 1e-9);
 }
 
 TEST(RollingResistance, ConstantTorqueWaitsForTheCollisionTime) {
