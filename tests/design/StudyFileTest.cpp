@@ -46,6 +46,11 @@ TEST(StudyFile, ShippedStudiesParse) {
   EXPECT_DOUBLE_EQ(sweep.designs.back().parameters.sweep_angle_deg, 50.0);
   EXPECT_EQ(read_study_file(studies / "paper" / "corn-starch.toml").material.shape,
             GrainShape::corn_starch_clump);
+  for (const char* level : {"sweep-5mm.toml", "sweep-4mm.toml"}) {
+    const StudyFile f = read_study_file(studies / "fidelity" / level);
+    EXPECT_EQ(f.designs.size(), 3u) << level;
+    EXPECT_EQ(f.fidelity.revolutions_averaged, 8) << level;
+  }
 }
 
 TEST(StudyFile, PresetsOverridesAndGrids) {
