@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -127,6 +129,68 @@ TEST(Hdf5Output, WritesMeshSurfacesAndTheirForceMaps) {
   EXPECT_NE(text.str().find("Grid Name=\"mesh floor\""), std::string::npos);
   EXPECT_NE(text.str().find("run.h5:/snapshots/000001/meshes/floor/mean_force_n"), std::string::npos);
   EXPECT_NE(text.str().find("run.h5:/meshes/floor/patch"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+double read_double_attribute(hid_t file, const std::string& object, const char* name) {
+  const hid_t g = H5Oopen(file, object.c_str(), H5P_DEFAULT);
+  const hid_t attr = H5Aopen(g, name, H5P_DEFAULT);
+  double v = -1.0;
+  H5Aread(attr, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(attr);
+  H5Oclose(g);
+  return v;
+}
+
+TEST(Hdf5Output, SnapshotForceMapsAreIntervalMeansThatAddUpToTheRun) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_mesh_interval_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  // A sphere dropped onto a meshed floor: the load changes from one snapshot interval to the next.
+  SimulationSettings s;
+  s.materials = {test::test_material(0.5, 0.5, 0.0, 1e8)};
+  s.particles = {test::sphere({0.01, 0.02, 2.2e-3}, 2e-3, {0, 0, -0.2})};
+  MeshWallSettings floor;
+  floor.name = "floor";
+  floor.vertices_m = {{-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0.05, 0.05, 0}, {-0.05, 0.05, 0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.meshes = {floor};
+  s.time_step_s = 1e-5;
+  Simulation sim = test::make_simulation(s);
+  auto out = Hdf5Output::create({path, 4});
+  ASSERT_TRUE(out.ok()) << out.error();
+  auto run = RunController::create({0.02, 0.001, 0.002, 0.0, ""}).value();
+  run.add_observer(out.value().get());
+  ASSERT_FALSE(run.run(sim).has_value());
+  out.value().reset();
+
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  double evaluations = 0.0, weighted_fz = 0.0;
+  std::vector<double> interval_fz;
+  for (int k = 0;; ++k) {
+    char snapshot[64];
+    std::snprintf(snapshot, sizeof snapshot, "/snapshots/%06d", k);
+    if (H5Lexists(f, snapshot, H5P_DEFAULT) <= 0) break;
+    const std::string group = std::string(snapshot) + "/meshes/floor";
+    const double n = read_double_attribute(f, group, "force_evaluations");
+    const auto force = read_doubles(f, (group + "/mean_force_n").c_str());
+    ASSERT_EQ(force.size(), 6u) << group;
+    evaluations += n;
+    weighted_fz += n * force[5];
+    interval_fz.push_back(force[5]);
+  }
+  ASSERT_GE(interval_fz.size(), 5u);
+  const double run_evaluations = read_double_attribute(f, "/final/meshes/floor", "force_evaluations");
+  const auto run_force = read_doubles(f, "/final/meshes/floor/mean_force_n");
+  H5Fclose(f);
+  // The intervals partition the run: counts and count-weighted means add up to the whole-run map.
+  EXPECT_EQ(evaluations, run_evaluations);
+  EXPECT_NEAR(weighted_fz / evaluations / run_force[5], 1.0, 1e-12);
+  // The impact makes the intervals differ (the floor is pushed down harder while it stops the
+  // sphere than once it carries it).
+  const auto [lo, hi] = std::minmax_element(interval_fz.begin(), interval_fz.end());
+  EXPECT_GT(*hi - *lo, 0.5 * std::abs(run_force[5]));
   std::filesystem::remove_all(dir);
 }
 
