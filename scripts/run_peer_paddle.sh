@@ -10,19 +10,14 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 n="${1:-20000}"
 steps="${2:-1000}"
 work="${3:-$root/out/peer_paddle_$n}"
-for tool in liggghts mpirun; do
-  command -v "$tool" > /dev/null || { echo "run_peer_paddle.sh: $tool missing: bash scripts/setup.sh --peer" >&2; exit 1; }
-done
+source "$root/scripts/peer_liggghts.sh"
+require_liggghts run_peer_paddle.sh
 mkdir -p "$work"
 "$root/build/release/bench/dem_paddle_bench" "$n" spheres "$steps" 1,2 0.3 "$work"
 cp "$root/bench/peer/paddle.in" "$work/paddle.in"
 cd "$work"
 for np in 1 2; do
-  mpi=(mpirun --oversubscribe -np "$np")
-  if [ "$(id -u)" = 0 ]; then mpi=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
-  # LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
-  "${mpi[@]}" liggghts -in paddle.in -log "log.paddle.np$np" -nocite > "log.paddle.np$np.screen" 2>&1 ||
-    { echo "run_peer_paddle.sh: LIGGGHTS failed, see $PWD/log.paddle.np$np.screen" >&2; exit 1; }
+  run_liggghts "$np" "log.paddle.np$np" -in paddle.in
   grep -q "Loop time" "log.paddle.np$np" ||
     { echo "run_peer_paddle.sh: no timed loop in $PWD/log.paddle.np$np" >&2; exit 1; }
   # The last "Loop time" is the timed run (the first is the 200-step warm-up).

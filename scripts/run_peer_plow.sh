@@ -16,30 +16,21 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 peer="${PEER_DIR:-$root/../shared/peers/liggghts}"
 work="${1:-$root/out/peer_plow}"
 np="${PEER_RANKS:-2}"
-for tool in liggghts mpirun; do
-  command -v "$tool" > /dev/null || { echo "run_peer_plow.sh: $tool missing: bash scripts/setup.sh --peer" >&2; exit 1; }
-done
-mpi=(mpirun --oversubscribe -np "$np")
-if [ "$(id -u)" = 0 ]; then mpi=(mpirun --allow-run-as-root --oversubscribe -np "$np"); fi
+source "$root/scripts/peer_liggghts.sh"
+require_liggghts run_peer_plow.sh
 mkdir -p "$work"
 work="$(cd "$work" && pwd)"
 peer="$(cd "$peer" && pwd)"
 cd "$work"
-lmp() {  # lmp LOG args...: one LIGGGHTS run, its screen output in LOG.screen
-  local log=$1; shift
-  "${mpi[@]}" liggghts "$@" -log "$log" -nocite > "$log.screen" 2>&1 ||
-    { echo "run_peer_plow.sh: LIGGGHTS failed, see $work/$log.screen" >&2; exit 1; }
-}
 python3 "$peer/gen_init.py" drum 50000 init_drum_50000.data
 cp "$peer/results/plow.stl" plow.stl
 cp "$peer/bench_plow.in" bench_plow.in
-# LIGGGHTS 3.8 segfaults reading an STL mesh with "-screen none": keep the screen, in a file.
-lmp log.settle -in bench_plow.in -var mode settle -var N 50000
-lmp log.run -in bench_plow.in -var mode run -var N 50000
+run_liggghts "$np" log.settle -in bench_plow.in -var mode settle -var N 50000
+run_liggghts "$np" log.run -in bench_plow.in -var mode run -var N 50000
 sed -e 's/^read_restart .*/read_data settled_drum_50000_cdt.data/' \
     -e 's/^variable ftfile .*/variable ftfile index plow_ft_50000_cdt_from_data.txt/' \
     bench_plow.in > bench_plow_from_data.in
-lmp log.run_from_data -in bench_plow_from_data.in -var mode run -var N 50000
+run_liggghts "$np" log.run_from_data -in bench_plow_from_data.in -var mode run -var N 50000
 cp "$root/studies/dem/peer_plow/from_peer_settled.toml" from_peer_settled.toml
 "$root/build/release/design-study" dem from_peer_settled.toml --out "$work"
 /usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt.txt \

@@ -419,17 +419,17 @@ void Hdf5Output::write_xdmf() const {
           << "    <Geometry GeometryType=\"XYZ\">\n"
           << "     <DataItem Dimensions=\"" << shape.vertices << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
           << surface << "/vertices_m</DataItem>\n    </Geometry>\n";
-      auto cell = [&](const char* name, int cols, const std::string& path) {
+      auto cell = [&](const char* name, int cols, const std::string& path, const char* type) {
         out << "    <Attribute Name=\"" << name << "\" AttributeType=\"" << (cols == 3 ? "Vector" : "Scalar")
             << "\" Center=\"Cell\">\n     <DataItem Dimensions=\"" << shape.triangles;
         if (cols > 1) out << " " << cols;
-        out << "\" NumberType=\"" << (std::string(name) == "patch" ? "UInt\" Precision=\"4" : "Float\" Precision=\"8")
-            << "\" Format=\"HDF\">" << path << "</DataItem>\n    </Attribute>\n";
+        out << "\" " << type << " Format=\"HDF\">" << path << "</DataItem>\n    </Attribute>\n";
       };
-      cell("mean_force_n", 3, map + "/mean_force_n");
-      cell("mean_force_magnitude_n", 1, map + "/mean_force_magnitude_n");
-      cell("mean_torque_nm", 3, map + "/mean_torque_nm");
-      if (shape.patches) cell("patch", 1, surface + "/patch");
+      const char* real = "NumberType=\"Float\" Precision=\"8\"";
+      cell("mean_force_n", 3, map + "/mean_force_n", real);
+      cell("mean_force_magnitude_n", 1, map + "/mean_force_magnitude_n", real);
+      cell("mean_torque_nm", 3, map + "/mean_torque_nm", real);
+      if (shape.patches) cell("patch", 1, surface + "/patch", "NumberType=\"UInt\" Precision=\"4\"");
       out << "   </Grid>\n";
     }
     out << "  </Grid>\n";

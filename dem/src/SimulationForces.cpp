@@ -25,7 +25,6 @@ inline ContactGeometry rigid_surface_contact(const ParticleStore& p, std::size_t
   g.rolling_velocity = cross(omega_w - p.omega[i], g.lever_i);
   g.relative_omega = p.omega[i] - omega_w;
   g.cdt_spin = p.omega[i];
-  g.cdt_lever_m = r;
   return g;
 }
 
@@ -316,7 +315,6 @@ void Simulation::compute_forces(double history_dt_s) {
         g.rolling_velocity = spin_j - spin_i;
         g.relative_omega = p.omega[i] - p.omega[j];
         g.cdt_spin = g.relative_omega;
-        g.cdt_lever_m = g.effective_radius_m;
         const ContactOutput out = evaluate_contact(
             g, materials_.particle_pair(mi, p.material[j]), models, states[k], dt);
         const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;

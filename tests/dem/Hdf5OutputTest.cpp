@@ -79,6 +79,25 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   std::filesystem::remove_all(dir);
 }
 
+// The square [-0.05, 0.05]^2 at z = 0 as two triangles; triangle 1 covers y > x.
+MeshWallSettings two_triangle_floor() {
+  MeshWallSettings floor;
+  floor.name = "floor";
+  floor.vertices_m = {{-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0.05, 0.05, 0}, {-0.05, 0.05, 0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  return floor;
+}
+
+// Runs `s` to end_s with samples every 1 ms and snapshots every snapshot_s into `path`, file closed.
+void run_into_hdf5(const SimulationSettings& s, const std::string& path, double end_s, double snapshot_s) {
+  Simulation sim = test::make_simulation(s);
+  auto out = Hdf5Output::create({path, 4});
+  ASSERT_TRUE(out.ok()) << out.error();
+  auto run = RunController::create({end_s, 0.001, snapshot_s, 0.0, ""}).value();
+  run.add_observer(out.value().get());
+  ASSERT_FALSE(run.run(sim).has_value());
+}
+
 TEST(Hdf5Output, WritesMeshSurfacesAndTheirForceMaps) {
   const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_mesh_test";
   std::filesystem::create_directories(dir);
@@ -91,21 +110,12 @@ TEST(Hdf5Output, WritesMeshSurfacesAndTheirForceMaps) {
   SimulationSettings s;
   s.materials = {m};
   s.particles = {test::sphere({0.01, 0.02, r - delta}, r)};
-  MeshWallSettings floor;
-  floor.name = "floor";
-  floor.vertices_m = {{-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0.05, 0.05, 0}, {-0.05, 0.05, 0}};
-  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  MeshWallSettings floor = two_triangle_floor();
   floor.face_patch = {0, 1};
   floor.patch_names = {"right", "left"};
   s.meshes = {floor};
   s.time_step_s = 1e-5;
-  Simulation sim = test::make_simulation(s);
-  auto out = Hdf5Output::create({path, 4});
-  ASSERT_TRUE(out.ok()) << out.error();
-  auto run = RunController::create({0.004, 0.001, 0.002, 0.0, ""}).value();
-  run.add_observer(out.value().get());
-  ASSERT_FALSE(run.run(sim).has_value());
-  out.value().reset();
+  ASSERT_NO_FATAL_FAILURE(run_into_hdf5(s, path, 0.004, 0.002));
 
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
@@ -150,19 +160,9 @@ TEST(Hdf5Output, SnapshotForceMapsAreIntervalMeansThatAddUpToTheRun) {
   SimulationSettings s;
   s.materials = {test::test_material(0.5, 0.5, 0.0, 1e8)};
   s.particles = {test::sphere({0.01, 0.02, 2.2e-3}, 2e-3, {0, 0, -0.2})};
-  MeshWallSettings floor;
-  floor.name = "floor";
-  floor.vertices_m = {{-0.05, -0.05, 0}, {0.05, -0.05, 0}, {0.05, 0.05, 0}, {-0.05, 0.05, 0}};
-  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
-  s.meshes = {floor};
+  s.meshes = {two_triangle_floor()};
   s.time_step_s = 1e-5;
-  Simulation sim = test::make_simulation(s);
-  auto out = Hdf5Output::create({path, 4});
-  ASSERT_TRUE(out.ok()) << out.error();
-  auto run = RunController::create({0.02, 0.001, 0.002, 0.0, ""}).value();
-  run.add_observer(out.value().get());
-  ASSERT_FALSE(run.run(sim).has_value());
-  out.value().reset();
+  ASSERT_NO_FATAL_FAILURE(run_into_hdf5(s, path, 0.02, 0.002));
 
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);

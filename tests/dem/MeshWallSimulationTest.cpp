@@ -152,14 +152,11 @@ MeshWallSettings paddle(Vec3 centre, Vec3 half) {
   return m;
 }
 
-TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
-  // Frictionless, undamped: the paddle's work -integral(omega . torque) dt is all the energy the
-  // bed gains (kinetic, gravitational and elastic), up to the integrator's error.
-  Material mat = test_material(1.0, 0.0, 0.0, 1e7);
+// A closed box of spheres in a loose lattice around a flat paddle that spins up to 40 rad/s
+// about y.
+SimulationSettings paddle_in_a_box(const Material& mat) {
   SimulationSettings s;
   s.materials = {mat};
-  s.models.damping = DampingModel::none;
-  s.models.rolling = RollingModel::none;
   s.time_step_s = 1e-6;
   s.walls = {test::box_wall({-0.03, -0.015, -0.03}, {0.03, 0.015, 0.03}, false)};
   for (int i = 0; i < 6; ++i)
@@ -176,6 +173,15 @@ TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
   spin.final_omega_rad_s = 40.0;
   blade.rotation = spin;
   s.meshes = {blade};
+  return s;
+}
+
+TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
+  // Frictionless, undamped: the paddle's work -integral(omega . torque) dt is all the energy the
+  // bed gains (kinetic, gravitational and elastic), up to the integrator's error.
+  SimulationSettings s = paddle_in_a_box(test_material(1.0, 0.0, 0.0, 1e7));
+  s.models.damping = DampingModel::none;
+  s.models.rolling = RollingModel::none;
   Simulation sim = test::make_simulation(s);
   const double e0 = sim.energies().total_j();
   double work = 0.0;
@@ -200,28 +206,13 @@ TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
 }
 
 TEST(MeshWallSimulation, PaddleTorqueIsTheSumOfRCrossFOverItsTriangles) {
-  // With friction, damping and rolling resistance: the per-triangle r x F, summed over the
-  // triangles, is the mesh's torque from its contact forces, step by step; the reported torque
-  // differs from it by the rolling couples only.
-  Material mat = test_material(0.5, 0.5, 0.2, 1e7);
-  SimulationSettings s;
-  s.materials = {mat};
-  s.time_step_s = 1e-6;
-  s.walls = {test::box_wall({-0.03, -0.015, -0.03}, {0.03, 0.015, 0.03}, false)};
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 3; ++j)
-      for (int k = 0; k < 6; ++k) {
-        const Vec3 x{-0.0235 + 0.0094 * i, -0.009 + 0.009 * j, -0.0235 + 0.0094 * k};
-        if (std::abs(x.z) < 0.006 && std::abs(x.x) < 0.02) continue;
-        s.particles.push_back(sphere(x, kR));
-      }
-  MeshWallSettings blade = paddle({0, 0, 0}, {0.02, 0.012, 0.002});
-  RotationProfile spin;
-  spin.axis = {0, 1, 0};
-  spin.ramp_time_s = 0.002;
-  spin.final_omega_rad_s = 40.0;
-  blade.rotation = spin;
-  s.meshes = {blade};
+  // With friction, damping and rolling resistance, on two threads (each keeps its own triangle
+  // contributions, reduced after the loop): the per-triangle r x F, summed over the triangles,
+  // is the mesh's torque from its contact forces, step by step; the reported torque differs
+  // from it by the rolling couples only.
+  SimulationSettings s = paddle_in_a_box(test_material(0.5, 0.5, 0.2, 1e7));
+  s.threads = 2;
+  s.min_particles_per_thread = 1;  // a small bed would otherwise run on one thread
   Simulation sim = test::make_simulation(s);
   sim.reset_triangle_forces();
   Vec3 from_forces{}, reported{};

@@ -91,34 +91,32 @@ double predicted_distance(const Material& m, double couple, double rho, double v
   return v0 * v0 / (2.0 * a);
 }
 
-TEST(RollingResistance, ConstantTorqueStoppingDistanceMatchesModel) {
+// Stopping distance of a sphere rolled from 0.1 m/s on the floor with Crr 0.1, over the one the
+// model's resisting couple Crr m g * lever predicts; `full_radius` picks lever R, else the
+// centre-to-contact distance.
+double stopping_over_predicted(RollingModel model, bool full_radius) {
   const double crr = 0.1, v0 = 0.1;
   const Material m = test_material(0.5, 0.8, crr, 1e8);
-  auto rs = resting_sphere(m, RollingModel::constant_torque);
+  auto rs = resting_sphere(m, model);
   const double s = stopping_distance(rs.sim, v0, rs.lever_m);
   const double weight = test::sphere_mass(m, kR) * kG;
+  const double lever = full_radius ? kR : rs.lever_m;
+  return s / predicted_distance(m, crr * weight * lever, rs.lever_m, v0);
+}
+
+TEST(RollingResistance, ConstantTorqueStoppingDistanceMatchesModel) {
   // The paper's engine applies Crr |F_n| at the contact point: lever = centre to contact.
-  EXPECT_NEAR(s / predicted_distance(m, crr * weight * rs.lever_m, rs.lever_m, v0), 1.0, 0.02);
+  EXPECT_NEAR(stopping_over_predicted(RollingModel::constant_torque, false), 1.0, 0.02);
 }
 
 TEST(RollingResistance, EpsdStoppingDistanceMatchesModel) {
-  const double crr = 0.1, v0 = 0.1;
-  const Material m = test_material(0.5, 0.8, crr, 1e8);
-  auto rs = resting_sphere(m, RollingModel::epsd);
-  const double s = stopping_distance(rs.sim, v0, rs.lever_m);
-  const double weight = test::sphere_mass(m, kR) * kG;
   // The plastic limit is Crr R* |F_n| with R* = R against a wall.
-  EXPECT_NEAR(s / predicted_distance(m, crr * weight * kR, rs.lever_m, v0), 1.0, 0.02);
+  EXPECT_NEAR(stopping_over_predicted(RollingModel::epsd, true), 1.0, 0.02);
 }
 
 TEST(RollingResistance, CdtStoppingDistanceMatchesModel) {
-  const double crr = 0.1, v0 = 0.1;
-  const Material m = test_material(0.5, 0.8, crr, 1e8);
-  auto rs = resting_sphere(m, RollingModel::cdt);
-  const double s = stopping_distance(rs.sim, v0, rs.lever_m);
-  const double weight = test::sphere_mass(m, kR) * kG;
   // LIGGGHTS cdt against a wall: Crr F_el R, no gate.
-  EXPECT_NEAR(s / predicted_distance(m, crr * weight * kR, rs.lever_m, v0), 1.0, 0.02);
+  EXPECT_NEAR(stopping_over_predicted(RollingModel::cdt, true), 1.0, 0.02);
 }
 
 TEST(RollingResistance, CdtAgainstAWallUsesTheElasticForceAndTheFullRadius) {

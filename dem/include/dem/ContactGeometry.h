@@ -17,10 +17,9 @@ struct ContactGeometry {
   Vec3 rolling_velocity;        // relative rolling velocity used for the resistance direction
   Vec3 relative_omega;          // omega_i - omega_j
   // LIGGGHTS' cdt rolling takes its direction from omega_i - omega_j between particles but from
-  // omega_i alone against a wall (the wall's own turning is ignored there), and its lever is R*
-  // between particles and R against a wall (LIGGGHTS 3.8.0's rolling_model_cdt.h).
+  // omega_i alone against a wall (the wall's own turning is ignored there); its lever is the
+  // effective radius, R* between particles and R against a wall (3.8.0's rolling_model_cdt.h).
   Vec3 cdt_spin;
-  double cdt_lever_m = 0.0;
 };
 
 // Per-contact state carried between steps. Orientation: from i to j.

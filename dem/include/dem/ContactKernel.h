@@ -50,7 +50,7 @@ namespace plowshare::dem {
       out.couple_on_i = EpsdRolling::couple(c, m.epsd, sqrt_rd, fn_abs, g.effective_radius_m, n,
                                             g.relative_omega, dt_s, state.rolling_nm);
     else if (m.rolling == RollingModel::cdt)
-      out.couple_on_i = CdtRolling::couple(c, elastic_fn, n, g.cdt_spin, g.cdt_lever_m);
+      out.couple_on_i = CdtRolling::couple(c, elastic_fn, n, g.cdt_spin, g.effective_radius_m);
   }
   state.age_s += dt_s;
   return out;

@@ -49,8 +49,8 @@ struct EpsdRolling {
 
 // Rolling slot, model cdt (LIGGGHTS 3.8 `rolling_friction cdt`, named so that a peer deck can be
 // matched): a couple of size Crr F_el lever along -w/|w| with its normal (torsion) part removed,
-// where F_el = k_n delta is the elastic normal force only (the dashpot is left out) and w, lever
-// are the geometry's cdt_spin and cdt_lever_m. No collision-time gate.
+// where F_el = k_n delta is the elastic normal force only (the dashpot is left out), w is the
+// geometry's cdt_spin and the lever its effective radius. No collision-time gate.
 struct CdtRolling {
   static Vec3 couple(const PairCoefficients& c, double elastic_fn, const Vec3& n, const Vec3& w,
                      double lever_m) {
