@@ -92,6 +92,8 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
     put(out, b.family);
     put(out, b.first_member_id);
     put(out, b.member_count);
+    // Appended after version 2's fields; a checkpoint without it restarts the ledger at zero.
+    put(out, std::vector<EnergyLedger>{sim.energy_ledger()});
     out.flush();
     if (!out) return "error while writing checkpoint '" + tmp + "'";
   }
@@ -149,6 +151,8 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
     if (b.template_index[k] >= sim.clump_templates().size()) return "checkpoint '" + path + "' is inconsistent";
   sim.restore_state(std::move(p), step, std::move(contacts), std::move(b));
   sim.restore_mesh_motion(motions, mesh_loads);
+  std::vector<EnergyLedger> ledger;
+  if (get(in, ledger) && ledger.size() == 1) sim.restore_energy_ledger(ledger[0]);
   return std::nullopt;
 }
 

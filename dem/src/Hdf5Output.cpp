@@ -91,6 +91,20 @@ void Hdf5Output::on_start(const Simulation& sim) {
   add_series("particle_count", "1", 1);
   add_series("particle_contacts", "1", 1);
   add_series("wall_contacts", "1", 1);
+  add_series("gravitational_energy", "J", 1);
+  add_series("elastic_energy", "J", 1);
+  if (sim.settings().energy_ledger) {
+    const hid_t ledger =
+        H5Gcreate2(file_, "/timeseries/energy_ledger", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    write_string_attribute(ledger, "description",
+                           "sums since the start: wall_work = change of the four energies + "
+                           "normal_damping + tangential + rolling");
+    H5Gclose(ledger);
+    add_series("energy_ledger/normal_damping", "J", 1);
+    add_series("energy_ledger/tangential", "J", 1);
+    add_series("energy_ledger/rolling", "J", 1);
+    add_series("energy_ledger/wall_work", "J", 1);
+  }
   for (const auto& w : sim.settings().walls) {
     const std::string g = "walls/" + w.name;
     const hid_t group = H5Gcreate2(file_, ("/timeseries/" + g).c_str(), H5P_DEFAULT, H5P_DEFAULT,
@@ -167,6 +181,15 @@ void Hdf5Output::on_sample(const Simulation& sim) {
   push(double(sim.particles().size()));
   push(double(sim.particle_contacts()));
   push(double(sim.wall_contacts()));
+  push(e.gravitational_j);
+  push(e.elastic_j);
+  if (sim.settings().energy_ledger) {
+    const EnergyLedger& l = sim.energy_ledger();
+    push(l.normal_damping_j);
+    push(l.tangential_j);
+    push(l.rolling_j);
+    push(l.wall_work_j);
+  }
   for (std::size_t w = 0; w < sim.wall_loads().size(); ++w) {
     push3(sim.wall_loads()[w].force_n);
     push3(sim.wall_loads()[w].torque_nm);

@@ -28,11 +28,20 @@ inline ContactGeometry rigid_surface_contact(const ParticleStore& p, std::size_t
   return g;
 }
 
+// Power of a rigid surface's contact on sphere i beyond what the contact absorbs: the surface
+// velocity at the contact against the force, its turning against the couple, and the
+// torque-only force's share through the surface's turning (see ContactPower).
+inline double surface_power_w(const ContactOutput& out, const Vec3& surface_velocity,
+                              const Vec3& omega_w, const Vec3& lever_i) {
+  return dot(out.force_on_i, surface_velocity) +
+         dot(out.torque_only_force_on_i, cross(omega_w, lever_i)) + dot(out.couple_on_i, omega_w);
+}
+
 }  // namespace
 
 void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force,
                                 Vec3* wall_torque, unsigned* wall_count,
-                                std::size_t& overflow) const {
+                                std::size_t& overflow, ThreadLedger* ledger) const {
   const ParticleStore& p = particles_;
   const Vec3 x = p.position[i];
   const double r = p.radius[i];
@@ -85,7 +94,13 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
       ++overflow;
     const PairCoefficients& c =
         materials_.wall_pair(p.material[i], settings_.walls[w].material);
-    const ContactOutput out = evaluate_contact(g, c, settings_.models, state, history_dt_s_);
+    const ContactOutput out =
+        evaluate_contact(g, c, settings_.models, state, history_dt_s_, ledger != nullptr);
+    if (ledger) {
+      ledger->add(out.absorbed);
+      ledger->wall_power_w += surface_power_w(out, cross(wall_omega_[w], contact - origin),
+                                              wall_omega_[w], g.lever_i);
+    }
     const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
     f += out.force_on_i;
     t += cross(g.lever_i, lever_force) + out.couple_on_i;
@@ -103,7 +118,7 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
 
 void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force,
                                  Vec3* mesh_torque, Vec3* mesh_force_torque, unsigned* mesh_count,
-                                 std::size_t& overflow) {
+                                 std::size_t& overflow, ThreadLedger* ledger) {
   const ParticleStore& p = particles_;
   const Vec3 x = p.position[i];
   const double r = p.radius[i];
@@ -163,7 +178,14 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
         ++overflow;
       }
       const PairCoefficients& coeff = materials_.wall_pair(p.material[i], ms.material);
-      const ContactOutput out = evaluate_contact(g, coeff, settings_.models, *state, history_dt_s_);
+      const ContactOutput out =
+          evaluate_contact(g, coeff, settings_.models, *state, history_dt_s_, ledger != nullptr);
+      if (ledger) {
+        ledger->add(out.absorbed);
+        Vec3 surface_velocity = cross(mesh_omega_[m], contact - origin);
+        if (mesh_translating_[m]) surface_velocity += mesh_linear_velocity_[m];
+        ledger->wall_power_w += surface_power_w(out, surface_velocity, mesh_omega_[m], g.lever_i);
+      }
       const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
       f += out.force_on_i;
       t += cross(g.lever_i, lever_force) + out.couple_on_i;
@@ -248,6 +270,8 @@ void Simulation::compute_forces(double history_dt_s) {
   thread_wall_torque_.assign(std::size_t(t_count) * wall_vec_stride, {});
   thread_wall_count_.assign(std::size_t(t_count) * wall_count_stride, 0);
   thread_counts_.assign(std::size_t(t_count) * 3, 0);
+  const bool ledger_on = settings_.energy_ledger;
+  if (ledger_on) thread_ledger_.assign(std::size_t(t_count), {});
   const auto& rows = neighbors_.row_start();
   const auto& partner = neighbors_.partner();
   std::vector<ContactState>& states = history_.states();
@@ -278,11 +302,12 @@ void Simulation::compute_forces(double history_dt_s) {
     Vec3* mt = thread_mesh_torque_.data() + tid * mesh_vec_stride;
     unsigned* mc = thread_mesh_count_.data() + tid * mesh_count_stride;
     Vec3* mft = thread_mesh_force_torque_.data() + tid * mesh_vec_stride;
+    ThreadLedger* ledger = ledger_on ? &thread_ledger_[tid] : nullptr;
     for (std::uint32_t i = b0; i < b1; ++i) {
       Vec3 fi{};
       Vec3 ti{};
-      if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow);
-      if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow);
+      if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
+      if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
       const Vec3 xi = p.position[i];
       const double ri = p.radius[i];
       const std::uint32_t mi = p.material[i];
@@ -316,7 +341,8 @@ void Simulation::compute_forces(double history_dt_s) {
         g.relative_omega = p.omega[i] - p.omega[j];
         g.cdt_spin = g.relative_omega;
         const ContactOutput out = evaluate_contact(
-            g, materials_.particle_pair(mi, p.material[j]), models, states[k], dt);
+            g, materials_.particle_pair(mi, p.material[j]), models, states[k], dt, ledger_on);
+        if (ledger_on) ledger->add(out.absorbed);
         const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
         fi += out.force_on_i;
         ti += cross(g.lever_i, lever_force) + out.couple_on_i;
@@ -386,6 +412,17 @@ void Simulation::compute_forces(double history_dt_s) {
       }
     }
     ++triangle_force_evaluations_;
+  }
+  if (ledger_on) {
+    // Rates at this evaluation (positions after the drift, velocities at the half step) times
+    // the step they close; a re-evaluation of the same instant (dt 0) adds nothing.
+    for (int t = 0; t < t_count; ++t) {
+      const ThreadLedger& l = thread_ledger_[t];
+      energy_ledger_.normal_damping_j += l.absorbed.normal_damping_w * dt;
+      energy_ledger_.tangential_j += l.absorbed.tangential_w * dt;
+      energy_ledger_.rolling_j += l.absorbed.rolling_w * dt;
+      energy_ledger_.wall_work_j += l.wall_power_w * dt;
+    }
   }
   if (bodies_.size() > 0) reduce_body_forces();
 }

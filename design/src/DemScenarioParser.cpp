@@ -183,7 +183,8 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
   auto out = root.table("output");
   if (out) {
     out->allow_only({"file", "sample_every_s", "snapshot_every_s", "checkpoint_every_s",
-                     "checkpoint_file", "restart_from", "flush_every_samples"});
+                     "checkpoint_file", "restart_from", "flush_every_samples", "energy_ledger"});
+    s.simulation.energy_ledger = out->boolean_or("energy_ledger", false);
     s.schedule.sample_every_s = out->non_negative_or("sample_every_s", 0.0);
     s.schedule.snapshot_every_s = out->non_negative_or("snapshot_every_s", 0.0);
     s.schedule.checkpoint_every_s = out->non_negative_or("checkpoint_every_s", 0.0);

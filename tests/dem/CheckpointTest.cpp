@@ -17,6 +17,7 @@ SimulationSettings churning_box() {
   SimulationSettings s;
   s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
   s.models.rolling = RollingModel::epsd;  // exercise the rolling history too
+  s.energy_ledger = true;                 // and the ledger's sums
   WallSettings drum;
   drum.name = "drum";
   drum.shape = WallShape::cylinder;
@@ -67,6 +68,10 @@ TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
   const auto wa = by_id(original.particles(), original.particles().omega);
   const auto wb = by_id(restarted.particles(), restarted.particles().omega);
   EXPECT_EQ(std::memcmp(wa.data(), wb.data(), wa.size() * sizeof(Vec3)), 0);
+  const EnergyLedger& la = original.energy_ledger();
+  const EnergyLedger& lb = restarted.energy_ledger();
+  EXPECT_GT(la.wall_work_j, 0.0);
+  EXPECT_EQ(std::memcmp(&la, &lb, sizeof la), 0);
   std::filesystem::remove(path);
 }
 

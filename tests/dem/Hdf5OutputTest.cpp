@@ -46,8 +46,9 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   SimulationSettings s;
   s.materials = {test::test_material()};
   s.walls = {test::floor_plane()};
-  s.particles = {test::sphere({0, 0, 0.0015}, 1e-3), test::sphere({0.003, 0, 0.002}, 1e-3)};
+  s.particles = {test::sphere({0, 0, 0.0015}, 1e-3, {0, 0, -0.2}), test::sphere({0.003, 0, 0.002}, 1e-3)};
   s.time_step_s = 1e-5;
+  s.energy_ledger = true;
   Simulation sim = test::make_simulation(s);
   auto out = Hdf5Output::create({path, 4});
   ASSERT_TRUE(out.ok()) << out.error();
@@ -67,6 +68,14 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   ASSERT_EQ(force.size(), 33u);
   // Rows are (Fx, Fy, Fz); the spheres fall onto the floor: Fz <= 0 on the floor.
   EXPECT_LE(force[force.size() - 1], 0.0);
+  // The first sphere is thrown onto the fixed floor: the dashpots take energy, the floor does none.
+  const auto damping = read_doubles(f, "/timeseries/energy_ledger/normal_damping");
+  ASSERT_EQ(damping.size(), 11u);
+  EXPECT_EQ(damping.front(), 0.0);
+  EXPECT_GT(damping.back(), 0.0);
+  EXPECT_DOUBLE_EQ(damping.back(), sim.energy_ledger().normal_damping_j);
+  EXPECT_EQ(read_doubles(f, "/timeseries/energy_ledger/wall_work").back(), 0.0);
+  EXPECT_EQ(read_unit(f, "/timeseries/elastic_energy"), "J");
   const auto fin = read_doubles(f, "/final/position");
   ASSERT_EQ(fin.size(), 6u);
   EXPECT_EQ(read_doubles(f, "/snapshots/000002/position"), fin);

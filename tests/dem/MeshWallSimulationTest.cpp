@@ -205,6 +205,51 @@ TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {
   EXPECT_NEAR(gain / work, 1.0, 0.02) << work;
 }
 
+// The drive's work from the reported torque, -integral(omega . torque) dt by the trapezoid rule.
+struct DriveWork {
+  double work_j = 0.0;
+  double previous_w;
+  explicit DriveWork(const Simulation& sim) : previous_w(power(sim)) {}
+  static double power(const Simulation& sim) {
+    const auto& rot = *sim.settings().meshes[0].rotation;
+    return -dot(rot.axis * rot.omega_rad_s(sim.time_s()), sim.mesh_loads()[0].torque_nm);
+  }
+  void after_step(const Simulation& sim) {
+    const double now = power(sim);
+    work_j += 0.5 * (previous_w + now) * sim.time_step_s();
+    previous_w = now;
+  }
+};
+
+TEST(MeshWallSimulation, PaddleWorkIsTheBedsEnergyGainPlusWhatItsContactsDissipated) {
+  // The power balance with every loss on (dashpots, friction, cdt rolling), on two threads: the
+  // paddle's work from its reported torque equals the energy ledger's wall work, and that equals
+  // the change of the bed's energy plus what the contacts took. Most of the work is dissipated.
+  SimulationSettings s = paddle_in_a_box(test_material(0.5, 0.5, 0.2, 1e7));
+  s.models.rolling = RollingModel::cdt;
+  s.energy_ledger = true;
+  s.threads = 2;
+  s.min_particles_per_thread = 1;
+  Simulation sim = test::make_simulation(s);
+  const double e0 = sim.energies().total_j();
+  DriveWork drive(sim);
+  for (int k = 0; k < 30000; ++k) {
+    sim.step();
+    drive.after_step(sim);
+  }
+  const EnergyLedger& l = sim.energy_ledger();
+  const double gain = sim.energies().total_j() - e0;
+  ASSERT_GT(drive.work_j, 1e-4);
+  EXPECT_NEAR(l.wall_work_j / drive.work_j, 1.0, 0.005);
+  EXPECT_NEAR((gain + l.absorbed_j()) / l.wall_work_j, 1.0, 0.01)  // measured 1.0012
+      << "gain " << gain << " damping " << l.normal_damping_j << " tangential " << l.tangential_j
+      << " rolling " << l.rolling_j;
+  EXPECT_GT(l.absorbed_j(), 0.3 * l.wall_work_j);
+  EXPECT_GT(l.normal_damping_j, 0.0);
+  EXPECT_GT(l.tangential_j, 0.0);
+  EXPECT_GT(l.rolling_j, 0.0);
+}
+
 TEST(MeshWallSimulation, PaddleTorqueIsTheSumOfRCrossFOverItsTriangles) {
   // With friction, damping and rolling resistance, on two threads (each keeps its own triangle
   // contributions, reduced after the loop): the per-triangle r x F, summed over the triangles,

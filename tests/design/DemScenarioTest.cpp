@@ -77,6 +77,7 @@ region = { shape = "box", min_m = [-0.03, -0.03, 0.02], max_m = [0.03, 0.03, 0.0
 [output]
 file = "out.h5"
 sample_every_s = 0.001
+energy_ledger = true
 )";
 
 // Replaces the first occurrence of `from` in the valid scenario.
@@ -110,6 +111,7 @@ TEST(DemScenario, ParsesAValidScenario) {
   EXPECT_EQ(s.simulation.models.rolling, dem::RollingModel::epsd);
   EXPECT_EQ(s.random_fills.size(), 1u);
   EXPECT_EQ(s.output_path, "out.h5");
+  EXPECT_TRUE(s.simulation.energy_ledger);
   EXPECT_EQ(s.simulation.wall_pairs.size(), 1u);
   EXPECT_DOUBLE_EQ(s.simulation.wall_pairs[0].friction, 0.37);
   // Unset wall-pair values take the average of the two materials.
@@ -141,6 +143,9 @@ TEST(DemScenario, MissingKeyNamesTheTable) {
 TEST(DemScenario, WrongTypeIsRefused) {
   const std::string text = variant("duration_s = 0.01", "duration_s = \"long\"");
   EXPECT_EQ(error_of(text), "case.toml:3: simulation.duration_s: must be a number");
+  EXPECT_NE(error_of(variant("energy_ledger = true", "energy_ledger = 1"))
+                .find("output.energy_ledger: must be"),
+            std::string::npos);
   EXPECT_NE(error_of(variant("[0.0, 0.0, 0.01]", "[0.0, 0.01]")).find("particle[0].position_m: must be an array of 3 numbers"),
             std::string::npos);
 }

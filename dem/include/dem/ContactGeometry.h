@@ -32,7 +32,18 @@ struct ContactState {
 // What the models produce: a force on i (on j it is the opposite), a torque-only force applied
 // at the contact point (rolling resistance of the paper's engine: no linear effect) and a pure
 // couple on i (on j it is the opposite).
+// Power the contact takes out of the relative motion of i and j, split by where it goes; filled
+// only when the energy ledger is on. The elastic normal part is left out: it is held in the Hertz
+// potential (EnergyReport::elastic_j). The tangential part includes what the tangential spring
+// stores, at most (mu F_n)^2 / (2 k_t) per contact.
+struct ContactPower {
+  double normal_damping_w = 0.0;
+  double tangential_w = 0.0;
+  double rolling_w = 0.0;
+};
+
 struct ContactOutput {
+  ContactPower absorbed;
   Vec3 force_on_i;
   Vec3 torque_only_force_on_i;
   Vec3 couple_on_i;

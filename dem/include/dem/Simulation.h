@@ -32,6 +32,19 @@ struct EnergyReport {
   double total_j() const { return translational_j + rotational_j + gravitational_j + elastic_j; }
 };
 
+// Where the energy of a run went, summed since the start (SimulationSettings::energy_ledger):
+// the power each contact takes from the relative motion (ContactPower) and the work the moving
+// walls and meshes do on the particles, each times the step. The balance
+//   wall_work_j = change of EnergyReport::total_j() + absorbed_j()
+// holds to the integration error (tests/dem/EnergyLedgerTest.cpp).
+struct EnergyLedger {
+  double normal_damping_j = 0.0;
+  double tangential_j = 0.0;  // friction and tangential damping, with the springs' small store
+  double rolling_j = 0.0;
+  double wall_work_j = 0.0;
+  double absorbed_j() const { return normal_damping_j + tangential_j + rolling_j; }
+};
+
 // The engine for spheres against analytic walls. Velocity Verlet; forces from the contact
 // kernel over a half Verlet list; deterministic for a given thread count (each force is summed
 // in an order that depends only on the particle order and the thread partition).
@@ -101,6 +114,9 @@ class Simulation {
   std::size_t pair_count() const { return neighbors_.pair_count(); }
   std::size_t wall_slot_overflows() const { return wall_slot_overflows_; }
   EnergyReport energies() const;
+  // Zero unless settings().energy_ledger.
+  const EnergyLedger& energy_ledger() const { return energy_ledger_; }
+  void restore_energy_ledger(const EnergyLedger& ledger) { energy_ledger_ = ledger; }
   std::size_t memory_bytes() const;
 
   // Checkpoint support: the complete dynamic state, independent of the internal order.
@@ -117,10 +133,22 @@ class Simulation {
   void ensure_forces();
   // history_dt_s: how far contact histories advance (0 when re-evaluating the same instant).
   void compute_forces(double history_dt_s);
+  // Per thread, the ledger's rates of one force evaluation (own cache line).
+  struct alignas(64) ThreadLedger {
+    ContactPower absorbed;
+    double wall_power_w = 0.0;
+    void add(const ContactPower& c) {
+      absorbed.normal_damping_w += c.normal_damping_w;
+      absorbed.tangential_w += c.tangential_w;
+      absorbed.rolling_w += c.rolling_w;
+    }
+  };
+  // `ledger` is null when the energy ledger is off.
   void evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force, Vec3* wall_torque,
-                      unsigned* wall_count, std::size_t& overflow) const;
+                      unsigned* wall_count, std::size_t& overflow, ThreadLedger* ledger) const;
   void evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3* mesh_force, Vec3* mesh_torque,
-                       Vec3* mesh_force_torque, unsigned* mesh_count, std::size_t& overflow);
+                       Vec3* mesh_force_torque, unsigned* mesh_count, std::size_t& overflow,
+                       ThreadLedger* ledger);
   ErrorText check_particle(const ParticleSpec& s) const;
   ErrorText check_clump(const ClumpSpec& s) const;
   // Clump bodies (SimulationClumps.cpp): half kick and drift of the bodies with their members
@@ -215,6 +243,8 @@ class Simulation {
   std::vector<Vec3> thread_wall_torque_;
   std::vector<unsigned> thread_wall_count_;
   std::vector<std::size_t> thread_counts_;
+  std::vector<ThreadLedger> thread_ledger_;
+  EnergyLedger energy_ledger_;
 
   TimeStepAdvice advice_;
   std::vector<std::string> warnings_;

@@ -37,6 +37,8 @@ struct SimulationSettings {
   // Fewer threads are used while there are fewer particles than this per thread.
   std::size_t min_particles_per_thread = 2000;
   double start_time_s = 0.0;
+  // Keep Simulation::energy_ledger(): a few more operations per contact.
+  bool energy_ledger = false;
 };
 
 }  // namespace plowshare::dem
