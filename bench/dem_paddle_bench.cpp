@@ -155,11 +155,22 @@ int main(int argc, char** argv) {
   f.seed = 777;
   f.min_gap_m = 0.1 * r;
   if (clumps) {
+    // Random addition of bounding spheres jams near 0.38 of the region, which for these grains
+    // is 0.1 of clump volume: an HCP lattice of bounding spheres (as the paper's engine fills)
+    // holds about twice that, in a column tall enough for N.
     s.clump_templates = {grain};
-    auto placed = random_clump_fill(f, grain, ClumpSpec{});
-    if (!placed) return std::fprintf(stderr, "fill: %s\n", placed.error().c_str()), 1;
-    for (const auto& k : placed.value())
+    const double spacing = 2.04 * grain.bounding_radius_m;
+    const double per_point_m3 = spacing * spacing * spacing / std::numbers::sqrt2;
+    Region column;
+    column.min_m = {0, 0, 0};
+    column.max_m = {side, side, 1.15 * double(n) * per_point_m3 / (side * side)};
+    box.max_m.z = std::max(box.max_m.z, column.max_m.z + side);
+    s.walls = {box};
+    std::vector<ClumpSpec> lattice = clump_lattice(column, grain, ClumpSpec{}, spacing, 777);
+    for (const auto& k : lattice) {
+      if (s.clumps.size() == n) break;
       if (!inside_grown(k.position_m, c - half, c + half, grain.bounding_radius_m)) s.clumps.push_back(k);
+    }
   } else {
     f.min_radius_m = f.max_radius_m = r;
     auto placed = random_fill(f);

@@ -2,15 +2,18 @@
 # The LIGGGHTS peer plow case, side by side: LIGGGHTS and our engine turn the same blade in the
 # same bed, from the same settled state.
 #   bash scripts/setup.sh --peer && bash scripts/build.sh
-#   bash scripts/run_peer_plow.sh [WORK_DIR]     (about 20 minutes on 2 cores)
+#   bash scripts/run_peer_plow.sh [WORK_DIR]     (about 40 minutes on 2 cores)
 # 1. gen_init.py drum 50000 (shared/peers/liggghts), LIGGGHTS settles it (bench_plow.in, mode
 #    settle, 2 ranks) and writes the settled bed with velocities and spins;
 # 2. LIGGGHTS turns the plow for 0.2 s from its restart (mode run, 2 ranks), and again from the
 #    write_data file, which, like our start, has no tangential contact histories;
-# 3. our engine turns it from LIGGGHTS' settled bed (studies/dem/peer_plow/from_peer_settled.toml,
-#    LIGGGHTS' cdt rolling model);
-# 4. compare_peer_plow.py overlays the drive torques and prints the agreement figures against
-#    both LIGGGHTS runs (peer_plow_torque.png, peer_plow_torque_from_data.png).
+# 3. LIGGGHTS reads the restart once more and dumps the bed's pair contact histories (compute
+#    pair/gran/local id history, run 0);
+# 4. our engine turns it from LIGGGHTS' settled bed with those histories, as the restart run
+#    starts (studies/dem/peer_plow/from_peer_restart.toml), and without them, as the write_data
+#    run starts (from_peer_settled.toml); both with LIGGGHTS' cdt rolling model;
+# 5. compare_peer_plow.py overlays the drive torques and prints the agreement figures, each of
+#    ours against its LIGGGHTS counterpart (peer_plow_torque.png, peer_plow_torque_from_data.png).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 peer="${PEER_DIR:-$root/../shared/peers/liggghts}"
@@ -31,9 +34,20 @@ sed -e 's/^read_restart .*/read_data settled_drum_50000_cdt.data/' \
     -e 's/^variable ftfile .*/variable ftfile index plow_ft_50000_cdt_from_data.txt/' \
     bench_plow.in > bench_plow_from_data.in
 run_liggghts "$np" log.run_from_data -in bench_plow_from_data.in -var mode run -var N 50000
-cp "$root/studies/dem/peer_plow/from_peer_settled.toml" from_peer_settled.toml
-"$root/build/release/design-study" dem from_peer_settled.toml --out "$work"
-/usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt.txt \
+# The deck up to its run section, then the pair histories of the restart at its own step.
+sed -e 's|^jump SELF ${mode}_run$|compute ph all pair/gran/local id history\
+dump dph all local 1 pair_histories_${N}_${rf}.txt c_ph[1] c_ph[2] c_ph[3] c_ph[4] c_ph[5] c_ph[6]\
+dump_modify dph format "%.0f %.0f %.0f %.17g %.17g %.17g"\
+timestep ${dt}\
+run 0\
+jump SELF end|' bench_plow.in > bench_plow_histories.in
+grep -q "pair/gran/local" bench_plow_histories.in || { echo "run_peer_plow.sh: the deck changed: no run section to replace" >&2; exit 1; }
+run_liggghts "$np" log.histories -in bench_plow_histories.in -var mode run -var N 50000
+for scenario in from_peer_restart from_peer_settled; do
+  cp "$root/studies/dem/peer_plow/$scenario.toml" "$scenario.toml"
+  "$root/build/release/design-study" dem "$scenario.toml" --out "$work"
+done
+/usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_restart.h5 plow_ft_50000_cdt.txt \
   peer_plow_torque.png 0
 /usr/bin/python3 "$root/scripts/compare_peer_plow.py" from_peer_settled.h5 plow_ft_50000_cdt_from_data.txt \
   peer_plow_torque_from_data.png 0

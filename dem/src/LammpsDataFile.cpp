@@ -102,6 +102,7 @@ Result<LammpsGranularData> read_lammps_granular_data(const std::string& path) {
     sorted.particles.push_back(data.particles[i]);
     sorted.atom_type.push_back(data.atom_type[i]);
     sorted.density_kg_m3.push_back(data.density_kg_m3[i]);
+    sorted.atom_id.push_back(ids[i]);
   }
   return sorted;
 }

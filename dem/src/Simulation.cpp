@@ -416,6 +416,25 @@ void Simulation::run_steps(std::uint64_t n) {
   for (std::uint64_t k = 0; k < n; ++k) step();
 }
 
+ErrorText Simulation::seed_contacts(std::vector<KeyedContact> contacts) {
+  if (step_count_ > 0) return "contact histories can only be seeded before the first step";
+  for (const KeyedContact& c : contacts)
+    if (!(c.low_id < c.high_id) || c.high_id >= next_id_)
+      return "seeded contact " + std::to_string(c.low_id) + "-" + std::to_string(c.high_id) +
+             ": ids must be two particles' ids, low before high";
+  std::sort(contacts.begin(), contacts.end(), [](const KeyedContact& x, const KeyedContact& y) {
+    return x.low_id != y.low_id ? x.low_id < y.low_id : x.high_id < y.high_id;
+  });
+  for (std::size_t k = 1; k < contacts.size(); ++k)
+    if (contacts[k].low_id == contacts[k - 1].low_id && contacts[k].high_id == contacts[k - 1].high_id)
+      return "seeded contact " + std::to_string(contacts[k].low_id) + "-" +
+             std::to_string(contacts[k].high_id) + " given twice";
+  pending_contacts_ = std::move(contacts);
+  rebuild_requested_ = true;
+  forces_valid_ = false;
+  return std::nullopt;
+}
+
 std::vector<KeyedContact> Simulation::keyed_contacts() const {
   return history_.export_keyed(neighbors_, particles_);
 }

@@ -74,6 +74,13 @@ int run_dem_scenario_file(const std::string& scenario_path, const std::string& o
   }
   dem::Simulation sim = std::move(created).value();
   for (const auto& w : sim.warnings()) log << scenario_path << ": warning: " << w << "\n";
+  if (!restart && !scenario.initial_contacts.empty()) {
+    if (auto e = sim.seed_contacts(scenario.initial_contacts)) {
+      log << scenario_path << ": insert.pair_histories: " << *e << "\n";
+      return 2;
+    }
+    log << "starting with " << scenario.initial_contacts.size() << " pair histories\n";
+  }
   if (restart) {
     if (auto e = dem::read_checkpoint(scenario.restart_from, sim)) {
       log << scenario_path << ": output.restart_from: " << *e << "\n";

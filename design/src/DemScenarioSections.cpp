@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <unordered_map>
 
 #include "dem/ContactModelRegistry.h"
 #include "dem/LammpsDataFile.h"
+#include "dem/LiggghtsPairHistories.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
 
@@ -221,6 +223,30 @@ void parse_mesh(const Context& c, const DemScenarioTable& t, DemScenario& s) {
   s.simulation.meshes.push_back(std::move(m));
 }
 
+// LIGGGHTS pair histories, from atom ids to this engine's particle ids (first_id + the atom's
+// rank in the data file, whose particles are ordered by atom id).
+void add_pair_histories(const DemScenarioTable& t, const std::string& path,
+                        const std::vector<long>& atom_ids, std::uint32_t first_id,
+                        std::vector<dem::KeyedContact>& out) {
+  auto histories = dem::read_liggghts_pair_histories(path);
+  if (!histories) t.fail("pair_histories", histories.error());
+  std::unordered_map<long, std::uint32_t> id_of;
+  for (std::size_t k = 0; k < atom_ids.size(); ++k) id_of.emplace(atom_ids[k], first_id + std::uint32_t(k));
+  for (const auto& h : histories.value()) {
+    const auto a = id_of.find(h.atom_a), b = id_of.find(h.atom_b);
+    if (a == id_of.end() || b == id_of.end())
+      t.fail("pair_histories", path + ": atom " + std::to_string(a == id_of.end() ? h.atom_a : h.atom_b) +
+                                   " is not in the data file");
+    dem::KeyedContact c;
+    const bool a_low = a->second < b->second;
+    c.low_id = a_low ? a->second : b->second;
+    c.high_id = a_low ? b->second : a->second;
+    c.state.tangential_m = a_low ? h.shear_m : -h.shear_m;
+    c.state.age_s = 1.0;  // contacts of a settled bed: past any collision-time gate
+    out.push_back(c);
+  }
+}
+
 void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index) {
   if (t.has("clump_template")) {
     if (t.has("template")) t.fail("clump_template", "give either template or clump_template");
@@ -271,15 +297,20 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
   } else if (kind == "lammps_data") {
     // The exact particles of a peer deck (LAMMPS/LIGGGHTS atom_style granular data file); the
     // template gives their material, the file their radii, positions and velocities.
-    t.allow_only({"kind", "template", "file", "family"});
-    const std::filesystem::path file = std::filesystem::path(c.file).parent_path() / t.string("file");
-    auto data = dem::read_lammps_granular_data(file.string());
+    t.allow_only({"kind", "template", "file", "family", "pair_histories"});
+    const std::filesystem::path folder = std::filesystem::path(c.file).parent_path();
+    auto data = dem::read_lammps_granular_data((folder / t.string("file")).string());
     if (!data) t.fail("file", data.error());
+    // Particle ids follow the order of the settings' particles.
+    const auto first_id = std::uint32_t(s.simulation.particles.size());
     for (auto p : data->particles) {
       p.material = tp.material;
       p.family = family;
       s.simulation.particles.push_back(p);
     }
+    if (t.has("pair_histories"))
+      add_pair_histories(t, (folder / t.string("pair_histories")).string(), data->atom_id, first_id,
+                         s.initial_contacts);
   } else if (kind == "inflow") {
     t.allow_only({"kind", "template", "region", "mass_rate_kg_s", "start_time_s", "end_time_s",
                   "seed", "velocity_m_s", "family"});

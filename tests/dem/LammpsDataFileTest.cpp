@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "dem/LammpsDataFile.h"
+#include "dem/LiggghtsPairHistories.h"
 
 using namespace plowshare::dem;
 namespace fs = std::filesystem;
@@ -36,6 +37,7 @@ TEST(LammpsDataFile, ReadsAtomsAndVelocitiesInIdOrder) {
   EXPECT_DOUBLE_EQ(d->particles[2].position_m.x, 0.03);
   EXPECT_DOUBLE_EQ(d->particles[2].omega_rad_s.z, 0.5);
   EXPECT_DOUBLE_EQ(d->box_hi_m.z, 0.3);
+  EXPECT_EQ(d->atom_id, (std::vector<long>{1, 2, 3}));
 }
 
 TEST(LammpsDataFile, ErrorsNameTheLine) {
@@ -46,4 +48,44 @@ TEST(LammpsDataFile, ErrorsNameTheLine) {
   ASSERT_FALSE(d);
   EXPECT_NE(d.error().find("header says 3 atoms, Atoms section has 1"), std::string::npos) << d.error();
   EXPECT_FALSE(read_lammps_granular_data("/nonexistent/file.data"));
+}
+
+namespace {
+std::string local_dump(long step, const std::string& rows, int count, const std::string& columns =
+                           "c_pc[1] c_pc[2] c_pc[3] c_pc[4] c_pc[5] c_pc[6]") {
+  return "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ENTRIES\n" + std::to_string(count) +
+         "\nITEM: BOX BOUNDS ff ff ff\n-0.25 0.25\n0 0.4\n-0.25 0.25\nITEM: ENTRIES " + columns + "\n" + rows;
+}
+}  // namespace
+
+TEST(LiggghtsPairHistories, ReadsTheLastSnapshot) {
+  const auto path = write("pairs.txt", local_dump(0, "1 2 0 1 1 1\n", 1) +
+                                           local_dump(6000, "7 3 0 1e-6 -2.5e-7 0\n2 50000 0 0 0 3e-8\n", 2));
+  auto h = read_liggghts_pair_histories(path);
+  ASSERT_TRUE(h) << h.error();
+  ASSERT_EQ(h->size(), 2u);
+  EXPECT_EQ(h.value()[0].atom_a, 7);
+  EXPECT_EQ(h.value()[0].atom_b, 3);
+  EXPECT_DOUBLE_EQ(h.value()[0].shear_m.x, 1e-6);
+  EXPECT_DOUBLE_EQ(h.value()[0].shear_m.y, -2.5e-7);
+  EXPECT_EQ(h.value()[1].atom_b, 50000);
+  EXPECT_DOUBLE_EQ(h.value()[1].shear_m.z, 3e-8);
+}
+
+TEST(LiggghtsPairHistories, ErrorsNameTheFileAndLine) {
+  auto h = read_liggghts_pair_histories(write("cols.txt", local_dump(0, "1 2 0 1 1\n", 1, "a b c d e")));
+  ASSERT_FALSE(h);
+  EXPECT_NE(h.error().find("cols.txt:9: expected 6 columns"), std::string::npos) << h.error();
+  h = read_liggghts_pair_histories(write("short.txt", local_dump(0, "1 2 0 1 1 1\n", 2)));
+  ASSERT_FALSE(h);
+  EXPECT_NE(h.error().find("short.txt:10: file ends after 1 of 2 entries"), std::string::npos) << h.error();
+  h = read_liggghts_pair_histories(write("ids.txt", local_dump(0, "1.5 2 0 1 1 1\n", 1)));
+  ASSERT_FALSE(h);
+  EXPECT_NE(h.error().find("ids.txt:10: atom ids must be"), std::string::npos) << h.error();
+  h = read_liggghts_pair_histories(write("nan.txt", local_dump(0, "1 2 0 nan 1 1\n", 1)));
+  ASSERT_FALSE(h);
+  EXPECT_NE(h.error().find("nan.txt:10:"), std::string::npos) << h.error();
+  h = read_liggghts_pair_histories(write("data.txt", "LIGGGHTS data file\n\n3 atoms\n"));
+  ASSERT_FALSE(h);
+  EXPECT_NE(h.error().find("not a LAMMPS dump local file"), std::string::npos) << h.error();
 }

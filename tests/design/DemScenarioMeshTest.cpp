@@ -116,6 +116,39 @@ TEST(DemScenarioMesh, PeerDataFileGivesTheExactParticles) {
   EXPECT_NE(parsed.error().find("insert[0].file"), std::string::npos) << parsed.error();
 }
 
+TEST(DemScenarioMesh, PeerPairHistoriesMapAtomIdsToParticleIds) {
+  const fs::path dir = scratch();
+  std::ofstream(dir / "peer.data") << "LIGGGHTS data file\n\n3 atoms\n1 atom types\n\n"
+                                      "-1 1 xlo xhi\n-1 1 ylo yhi\n-1 1 zlo zhi\n\nAtoms\n\n"
+                                      "20 1 0.004 2200 0.02 0.0 0.01\n10 1 0.004 2200 0.0165 0.0 0.01\n"
+                                      "30 1 0.004 2200 0.03 0.0 0.01\n";
+  // Atom 20 (after the explicit particle: id 2) relative to atom 10 (id 1); then 30 and 20.
+  std::ofstream(dir / "pairs.txt") << "ITEM: TIMESTEP\n6000\nITEM: NUMBER OF ENTRIES\n2\n"
+                                      "ITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
+                                      "ITEM: ENTRIES c_h[1] c_h[2] c_h[3] c_h[4] c_h[5] c_h[6]\n"
+                                      "20 10 0 0 0 1e-7\n20 30 0 0 2e-7 0\n";
+  std::string text = kScenario;
+  text.replace(text.find("[[mesh]]"), text.find("[output]") - text.find("[[mesh]]"),
+               "[[insert]]\nkind = \"lammps_data\"\ntemplate = \"grain\"\nfile = \"peer.data\"\n"
+               "pair_histories = \"pairs.txt\"\n\n");
+  auto parsed = parse_dem_scenario(text, (dir / "case.toml").string(), "");
+  ASSERT_TRUE(parsed.ok()) << parsed.error();
+  const auto& c = parsed->initial_contacts;
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].low_id, 1u);  // atom 10
+  EXPECT_EQ(c[0].high_id, 2u);  // atom 20
+  EXPECT_DOUBLE_EQ(c[0].state.tangential_m.z, -1e-7);  // given from 20 to 10: flipped
+  EXPECT_EQ(c[1].low_id, 2u);
+  EXPECT_EQ(c[1].high_id, 3u);
+  EXPECT_DOUBLE_EQ(c[1].state.tangential_m.y, 2e-7);
+  std::ofstream(dir / "pairs.txt", std::ios::app) << "ITEM: NUMBER OF ENTRIES\n1\nITEM: ENTRIES a b c d e f\n"
+                                                      "20 99 0 0 0 0\n";
+  parsed = parse_dem_scenario(text, (dir / "case.toml").string(), "");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_NE(parsed.error().find("insert[0].pair_histories"), std::string::npos) << parsed.error();
+  EXPECT_NE(parsed.error().find("atom 99 is not in the data file"), std::string::npos) << parsed.error();
+}
+
 }  // namespace
 }  // namespace plowshare::design
 

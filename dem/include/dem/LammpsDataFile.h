@@ -15,10 +15,12 @@ struct LammpsGranularData {
   std::vector<ParticleSpec> particles;  // ordered by atom id
   std::vector<int> atom_type;           // per particle, as in the file
   std::vector<double> density_kg_m3;    // per particle, as in the file
+  std::vector<long> atom_id;            // per particle, ascending
   Vec3 box_lo_m, box_hi_m;
 };
 
 // Errors name the file and line. Particles get material = atom type - 1.
 Result<LammpsGranularData> read_lammps_granular_data(const std::string& path);
+
 
 }  // namespace plowshare::dem

@@ -119,6 +119,10 @@ class Simulation {
   void restore_energy_ledger(const EnergyLedger& ledger) { energy_ledger_ = ledger; }
   std::size_t memory_bytes() const;
 
+  // Pair histories to start from (ids as in particles().id), as if carried from before: a
+  // peer's settled bed. Only before the first step; pairs not touching then are dropped.
+  ErrorText seed_contacts(std::vector<KeyedContact> contacts);
+
   // Checkpoint support: the complete dynamic state, independent of the internal order.
   std::vector<KeyedContact> keyed_contacts() const;
   void restore_state(ParticleStore particles, std::uint64_t step_count,

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/ContactHistoryStore.h"
 #include "dem/HcpLatticeSampler.h"
 #include "dem/InflowSource.h"
 #include "dem/RandomFill.h"
@@ -46,6 +47,8 @@ struct DemScenario {
   std::string output_path;
   unsigned flush_every_samples = 50;
   std::string restart_from;  // checkpoint to continue from, empty for a fresh run
+  // Pair histories to start from ([[insert]] kind = "lammps_data", pair_histories).
+  std::vector<dem::KeyedContact> initial_contacts;
 };
 
 // Parses scenario text; `source_name` is used in messages ("file:line: key: problem").
