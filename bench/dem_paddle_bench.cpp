@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   const double settle_s = argc > 5 ? std::atof(argv[5]) : 0.3;
   const std::string peer_dir = argc > 6 ? argv[6] : "";
   if (clumps && !peer_dir.empty())
-    return std::fprintf(stderr, "peer_dir: LIGGGHTS-PUBLIC has no clumps; spheres only\n"), 2;
+    return std::fprintf(stderr, "peer_dir: peer files are written for spheres only (no multisphere deck)\n"), 2;
 
   const double r = 0.002;
   const ClumpTemplate grain = corn_starch_clump(2 * r).value();
