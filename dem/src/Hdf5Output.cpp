@@ -132,6 +132,8 @@ void Hdf5Output::on_start(const Simulation& sim) {
     add_series(g + "/force", "N", 3);
     add_series(g + "/torque", "N m", 3);
     add_series(g + "/torque_from_forces", "N m", 3);
+    add_series(g + "/normal_force", "N", 3);
+    add_series(g + "/normal_torque", "N m", 3);
     add_series(g + "/angle", "rad", 1);
     add_series(g + "/contacts", "1", 1);
   }
@@ -199,6 +201,8 @@ void Hdf5Output::on_sample(const Simulation& sim) {
     push3(sim.mesh_loads()[m].force_n);
     push3(sim.mesh_loads()[m].torque_nm);
     push3(sim.mesh_loads()[m].force_torque_nm);
+    push3(sim.mesh_normal_loads()[m].force_n);
+    push3(sim.mesh_normal_loads()[m].torque_nm);
     push(sim.mesh_angle_rad(m));
     push(double(sim.mesh_loads()[m].contacts));
   }

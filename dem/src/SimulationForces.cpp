@@ -193,6 +193,11 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       mesh_torque[m] -= cross(contact - mesh_reference_[m], lever_force) + out.couple_on_i;
       const Vec3 force_torque = cross(contact - mesh_reference_[m], out.force_on_i);
       mesh_force_torque[m] -= force_torque;
+      // On the mesh, the normal part is +F_n n (the force on i is -F_n n + F_t).
+      const Vec3 normal_on_mesh = out.normal_force_n * normal;
+      thread_mesh_normal_force_[tid * mesh_vec_stride_ + m] += normal_on_mesh;
+      thread_mesh_normal_torque_[tid * mesh_vec_stride_ + m] +=
+          cross(contact - mesh_reference_[m], normal_on_mesh);
       ++mesh_count[m];
       // Force maps live on the surface: a moving mesh's triangle forces in its rest frame.
       contributions.push_back({std::uint32_t(m), k.triangle,
@@ -266,6 +271,9 @@ void Simulation::compute_forces(double history_dt_s) {
   thread_mesh_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
   thread_mesh_count_.assign(std::size_t(t_count) * mesh_count_stride, 0);
   thread_mesh_force_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
+  thread_mesh_normal_force_.assign(std::size_t(t_count) * mesh_vec_stride, {});
+  thread_mesh_normal_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
+  mesh_vec_stride_ = mesh_vec_stride;
   thread_wall_force_.assign(std::size_t(t_count) * wall_vec_stride, {});
   thread_wall_torque_.assign(std::size_t(t_count) * wall_vec_stride, {});
   thread_wall_count_.assign(std::size_t(t_count) * wall_count_stride, 0);
@@ -403,6 +411,12 @@ void Simulation::compute_forces(double history_dt_s) {
     }
     mesh_contacts_ += load.contacts;
     mesh_loads_[m] = load;
+    NormalLoad normal;
+    for (int t = 0; t < t_count; ++t) {
+      normal.force_n += thread_mesh_normal_force_[t * mesh_vec_stride + m];
+      normal.torque_nm += thread_mesh_normal_torque_[t * mesh_vec_stride + m];
+    }
+    mesh_normal_loads_[m] = normal;
   }
   if (n_meshes > 0) {
     for (int t = 0; t < t_count; ++t) {

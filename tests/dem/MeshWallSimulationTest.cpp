@@ -108,6 +108,29 @@ TEST(MeshWallSimulation, SlidingToRollingAcrossTrianglesMatchesTheAnalyticPlane)
   EXPECT_NEAR(v_mesh / v0, 5.0 / 7.0, 0.01);
 }
 
+TEST(MeshWallSimulation, LoadSplitsIntoNormalAndTangentialParts) {
+  // A sphere sliding on a meshed floor: the normal part of the floor's load is its weight, the
+  // tangential part the Coulomb drag mu m g along the motion, and the normal part's torque is
+  // that of the weight at the contact point.
+  const double mu = 0.3;
+  const Material mat = test_material(0.5, mu, 0.0, 1e7);
+  const double weight = test::sphere_mass(mat, kR) * 9.81;
+  const double delta = test::resting_overlap(test::effective_youngs(mat), kR, weight);
+  SimulationSettings s = base(mat, {0.001, 0.002, kR - delta}, {0.3, 0.0, 0.0});
+  s.meshes = {meshed_floor(0.1, 25)};
+  Simulation sim = test::make_simulation(s);
+  sim.run_steps(200);  // sliding until 2 v0 / (7 mu g) = 0.029 s; this is 4e-4 s
+  const WallLoad& load = sim.mesh_loads()[0];
+  const NormalLoad& normal = sim.mesh_normal_loads()[0];
+  EXPECT_NEAR(normal.force_n.z / -weight, 1.0, 0.01);
+  const Vec3 tangential = load.force_n - normal.force_n;
+  EXPECT_NEAR(tangential.x / (mu * weight), 1.0, 0.01);
+  EXPECT_NEAR(tangential.z / weight, 0.0, 1e-9);
+  const Vec3 contact = sim.particles().position[0] - Vec3{0.0, 0.0, kR - 0.5 * delta};
+  EXPECT_LT(norm(normal.torque_nm - cross(contact, normal.force_n)), 1e-3 * norm(normal.torque_nm));
+  EXPECT_GT(norm(load.force_torque_nm - normal.torque_nm), 0.1 * norm(normal.torque_nm));
+}
+
 TEST(MeshWallSimulation, ForceMapAddsUpToTheMeshLoad) {
   const Material mat = test_material(0.5, 0.5, 0.0, 1e7);
   SimulationSettings s;
@@ -174,6 +197,50 @@ SimulationSettings paddle_in_a_box(const Material& mat) {
   blade.rotation = spin;
   s.meshes = {blade};
   return s;
+}
+
+// A thin blade at the chopper's 1500 rpm sweeps past a resting sphere, one at a time (a hit sphere
+// outruns the blade and would knock the next one away), on three radii and at angles 0.3 .. 2.7
+// rad; returns how many it never touched. The search looks particles up in the blade's frame
+// every step, so a sphere is missed only if the blade moves more than its half thickness plus
+// a radius in one step.
+int spheres_the_blade_missed(double dt_s) {
+  const double r = 1e-3, omega = 157.08;  // 1500 rpm: the outer radius passes at 7.9 m/s
+  int missed = 0;
+  for (double rho : {0.02, 0.035, 0.05})
+    for (double theta = 0.3; theta < 2.8; theta += 0.3) {
+      SimulationSettings s;
+      s.materials = {test_material(0.5, 0.3, 0.0, 1e9)};
+      s.gravity_m_s2 = {};
+      s.time_step_s = dt_s;
+      s.particles = {sphere({rho * std::cos(theta), rho * std::sin(theta), 0.0}, r)};
+      MeshWallSettings blade = paddle({0.035, 0, 0}, {0.025, 0.001, 0.005});  // 2 mm thick
+      RotationProfile spin;
+      spin.axis = {0, 0, 1};
+      spin.ramp_time_s = 0.0;
+      spin.final_omega_rad_s = omega;
+      blade.rotation = spin;
+      s.meshes = {blade};
+      Simulation sim = test::make_simulation(s);
+      bool touched = false;
+      const auto steps = std::uint64_t(std::llround((theta + 0.2) / omega / dt_s));
+      for (std::uint64_t k = 0; k < steps && !touched; ++k) {
+        sim.step();
+        for (int m = 0; m < kMeshSlots; ++m) touched |= sim.particles().mesh_slots[m].mesh >= 0;
+      }
+      missed += touched ? 0 : 1;
+    }
+  return missed;
+}
+
+TEST(MeshWallSimulation, FastBladeDoesNotTunnelThroughRestingSpheres) {
+  // At dt 2e-6 s the blade's tip moves 0.016 mm per step against a 2 mm reach (half thickness
+  // plus radius) each side: every sphere is hit. At 1e-3 s it moves 3.1 to 7.9 mm and the same
+  // check finds spheres missed, so it can tell.
+  EXPECT_EQ(spheres_the_blade_missed(2e-6), 0);
+  const int coarse = spheres_the_blade_missed(1e-3);
+  EXPECT_GT(coarse, 0);
+  RecordProperty("missed_at_1e-3_s", coarse);
 }
 
 TEST(MeshWallSimulation, RotatingPaddleWorkEqualsTheBedsEnergyGain) {

@@ -87,6 +87,7 @@ class Simulation {
   // evaluation since reset_triangle_forces() (divide by
   // triangle_force_evaluations() for the mean: a force map over an output interval).
   const std::vector<WallLoad>& mesh_loads() const { return mesh_loads_; }
+  const std::vector<NormalLoad>& mesh_normal_loads() const { return mesh_normal_loads_; }
   const std::vector<Vec3>& triangle_force_sum(std::size_t mesh) const { return triangle_force_sum_.at(mesh); }
   // Per triangle, r x F of the particles' contact forces on it about the mesh load's torque
   // reference, in the global frame, summed like the forces (its component along a rotation axis
@@ -183,6 +184,7 @@ class Simulation {
   std::vector<WallLoad> wall_loads_;
   std::vector<MeshWallGeometry> meshes_;
   std::vector<WallLoad> mesh_loads_;
+  std::vector<NormalLoad> mesh_normal_loads_;
   // Per-step mesh kinematics: x_rest = rest_centre + R^T (x - world_centre); the surface
   // velocity at x is linear_velocity + omega x (x - world_centre). The closed-form rotation
   // uses its origin as both centres (as before, bitwise); a phase motion uses the pose
@@ -227,6 +229,9 @@ class Simulation {
   std::vector<Vec3> thread_mesh_torque_;
   std::vector<unsigned> thread_mesh_count_;
   std::vector<Vec3> thread_mesh_force_torque_;
+  std::vector<Vec3> thread_mesh_normal_force_;
+  std::vector<Vec3> thread_mesh_normal_torque_;
+  std::size_t mesh_vec_stride_ = 0;
   std::size_t mesh_contacts_ = 0;
   std::size_t mesh_slot_overflows_ = 0;
   // Per-step wall kinematics (rest-to-world rotation, angular velocity vector).

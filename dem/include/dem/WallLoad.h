@@ -14,4 +14,12 @@ struct WallLoad {
   unsigned contacts = 0;
 };
 
+// The normal parts of a mesh wall's load: the contact forces' components along their contact
+// normals, and their torque about the same reference as WallLoad::torque_nm. The tangential parts
+// are the rest: force_n - force_n here, force_torque_nm - torque_nm here.
+struct NormalLoad {
+  Vec3 force_n;
+  Vec3 torque_nm;
+};
+
 }  // namespace plowshare::dem
