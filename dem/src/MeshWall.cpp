@@ -54,6 +54,10 @@ Result<MeshWallGeometry> MeshWallGeometry::create(const MeshWallSettings& s, dou
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
   }
+  g.bounding_centre_m_ = 0.5 * (lo + hi);
+  for (const auto& p : s.vertices_m)
+    g.bounding_radius_m_ = std::max(g.bounding_radius_m_, norm(p - g.bounding_centre_m_));
+  g.bounding_radius_m_ *= 1.0 + 1e-12;  // rounding: every vertex strictly inside
   const Vec3 span = hi - lo;
   double cell = cell_size_m;
   while ((span.x / cell + 1) * (span.y / cell + 1) * (span.z / cell + 1) > 8e6) cell *= 1.5;

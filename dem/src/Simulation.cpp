@@ -119,6 +119,7 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   const std::size_t n_meshes = settings.meshes.size();
   sim.mesh_loads_.assign(n_meshes, {});
   sim.mesh_normal_loads_.assign(n_meshes, {});
+  sim.mesh_bounding_centre_world_.assign(n_meshes, {});
   sim.mesh_rotation_.assign(n_meshes, {});
   sim.mesh_omega_.assign(n_meshes, {});
   sim.mesh_linear_velocity_.assign(n_meshes, {});

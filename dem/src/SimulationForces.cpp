@@ -128,6 +128,9 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   auto& candidates = mesh_scratch_[tid].candidates;
   auto& contributions = mesh_scratch_[tid].contributions;
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    // Most spheres of a bed are far from a blade: skip the frame change and the grid for them.
+    const double reach = meshes_[m].bounding_radius_m() + r;
+    if (norm2(x - mesh_bounding_centre_world_[m]) > reach * reach) continue;
     const MeshWallSettings& ms = settings_.meshes[m];
     const bool moving = mesh_moving_[m];
     const Vec3 origin = mesh_world_centre_[m];
@@ -225,6 +228,9 @@ void Simulation::update_mesh_kinematics(double t_now) {
       mesh_omega_[m] = motion->angular_velocity(t_now);
       mesh_linear_velocity_[m] = motion->velocity_at(pose.translation, t_now);
     }
+    const Vec3 rest = meshes_[m].bounding_centre_m();
+    mesh_bounding_centre_world_[m] =
+        mesh_moving_[m] ? mesh_world_centre_[m] + mesh_rotation_[m].apply(rest - mesh_rest_centre_[m]) : rest;
   }
 }
 

@@ -54,6 +54,11 @@ class MeshWallGeometry {
                               std::span<MeshContactCandidate> out,
                               std::vector<std::uint32_t>& scratch) const;
 
+  // A ball in the rest frame that holds every triangle: a sphere farther than its radius plus
+  // the sphere's from its centre cannot touch the mesh.
+  const Vec3& bounding_centre_m() const { return bounding_centre_m_; }
+  double bounding_radius_m() const { return bounding_radius_m_; }
+
   std::size_t triangle_count() const { return triangles_.size(); }
   const Vec3& vertex(std::uint32_t v) const { return vertices_[v]; }
   const std::array<std::uint32_t, 3>& triangle(std::uint32_t t) const { return triangles_[t]; }
@@ -63,6 +68,8 @@ class MeshWallGeometry {
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   TriangleGrid grid_;
   TriangleMeshTopology topology_;
+  Vec3 bounding_centre_m_;
+  double bounding_radius_m_ = 0.0;
 };
 
 }  // namespace plowshare::dem

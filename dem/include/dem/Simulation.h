@@ -198,6 +198,7 @@ class Simulation {
   std::vector<Vec3> mesh_linear_velocity_;
   std::vector<Vec3> mesh_rest_centre_;
   std::vector<Vec3> mesh_world_centre_;
+  std::vector<Vec3> mesh_bounding_centre_world_;  // the mesh's bounding ball, this step
   void update_mesh_kinematics(double t_s);
   void advance_mesh_motions(double t_s, double dt_s);
   std::vector<Vec3> mesh_reference_;
