@@ -30,9 +30,7 @@ std::vector<KeyedContact> ContactHistoryStore::export_keyed(const NeighborList& 
         out.push_back({b, a, flipped(s)});
     }
   }
-  std::sort(out.begin(), out.end(), [](const KeyedContact& x, const KeyedContact& y) {
-    return x.low_id != y.low_id ? x.low_id < y.low_id : x.high_id < y.high_id;
-  });
+  std::sort(out.begin(), out.end(), keyed_before);
   return out;
 }
 

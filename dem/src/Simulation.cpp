@@ -133,6 +133,8 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   }
   sim.mesh_reference_.assign(n_meshes, {});
   for (std::size_t m = 0; m < n_meshes; ++m) sim.mesh_reference_[m] = sim.settings_.meshes[m].torque_reference_m;
+  // energies() may be asked before the first force evaluation: place the meshes for it.
+  sim.update_mesh_kinematics(settings.start_time_s);
   sim.wall_enabled_.assign(settings.walls.size(), true);
   sim.wall_loads_.assign(settings.walls.size(), {});
   sim.wall_rotation_.assign(settings.walls.size(), {});
@@ -424,9 +426,7 @@ ErrorText Simulation::seed_contacts(std::vector<KeyedContact> contacts) {
     if (!(c.low_id < c.high_id) || c.high_id >= next_id_)
       return "seeded contact " + std::to_string(c.low_id) + "-" + std::to_string(c.high_id) +
              ": ids must be two particles' ids, low before high";
-  std::sort(contacts.begin(), contacts.end(), [](const KeyedContact& x, const KeyedContact& y) {
-    return x.low_id != y.low_id ? x.low_id < y.low_id : x.high_id < y.high_id;
-  });
+  std::sort(contacts.begin(), contacts.end(), keyed_before);
   for (std::size_t k = 1; k < contacts.size(); ++k)
     if (contacts[k].low_id == contacts[k - 1].low_id && contacts[k].high_id == contacts[k - 1].high_id)
       return "seeded contact " + std::to_string(contacts[k].low_id) + "-" +

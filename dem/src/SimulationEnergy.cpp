@@ -61,6 +61,7 @@ EnergyReport Simulation::energies() const {
   std::vector<MeshContactCandidate> candidates(32);
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
+      if (!may_touch_mesh(m, p.position[i], p.radius[i])) continue;
       const Vec3 o = mesh_world_centre_[m];
       const Vec3 x = mesh_moving_[m] ? mesh_rest_centre_[m] + mesh_rotation_[m].apply_inverse(p.position[i] - o)
                                      : p.position[i];

@@ -128,9 +128,7 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   auto& candidates = mesh_scratch_[tid].candidates;
   auto& contributions = mesh_scratch_[tid].contributions;
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
-    // Most spheres of a bed are far from a blade: skip the frame change and the grid for them.
-    const double reach = meshes_[m].bounding_radius_m() + r;
-    if (norm2(x - mesh_bounding_centre_world_[m]) > reach * reach) continue;
+    if (!may_touch_mesh(m, x, r)) continue;
     const MeshWallSettings& ms = settings_.meshes[m];
     const bool moving = mesh_moving_[m];
     const Vec3 origin = mesh_world_centre_[m];

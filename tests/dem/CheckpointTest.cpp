@@ -14,32 +14,10 @@ namespace plowshare::dem {
 namespace {
 
 SimulationSettings churning_box() {
-  SimulationSettings s;
-  s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
+  SimulationSettings s = test::turning_drum_bed(120, 0);
   s.models.rolling = RollingModel::epsd;  // exercise the rolling history too
   s.energy_ledger = true;                 // and the ledger's sums
-  WallSettings drum;
-  drum.name = "drum";
-  drum.shape = WallShape::cylinder;
-  drum.axis_start_m = {0, 0, 0};
-  drum.axis_direction = {0, 1, 0};
-  drum.radius_m = 0.01;
-  drum.length_m = 0.01;
-  drum.rotation = RotationProfile{{0, 0, 0}, {0, 1, 0}, 0.01, 20.0, 0.0};
-  s.walls = {drum};
-  RandomFillSettings f;
-  f.region.shape = Region::Shape::cylinder;
-  f.region.axis_start_m = {0, 0, 0};
-  f.region.axis_direction = {0, 1, 0};
-  f.region.radius_m = 0.01;
-  f.region.length_m = 0.01;
-  f.min_radius_m = 0.8e-3;
-  f.max_radius_m = 1e-3;
-  f.target_count = 120;
-  s.particles = random_fill(f).value();
   s.time_step_s = 1e-5;
-  s.threads = 2;
-  s.min_particles_per_thread = 1;
   return s;
 }
 
@@ -78,19 +56,9 @@ TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
 TEST(Checkpoint, RestartWithClumpsContinuesBitwiseIdentically) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_clumps_test.bin";
   auto settings = [] {
-    SimulationSettings s = churning_box();
-    s.particles.resize(60);
-    s.clump_templates = {corn_starch_clump(2.4e-3).value()};
-    RandomFillSettings f;
-    f.region.shape = Region::Shape::cylinder;
-    f.region.axis_start_m = {0, 0, 0};
-    f.region.axis_direction = {0, 1, 0};
-    f.region.radius_m = 0.01;
-    f.region.length_m = 0.01;
-    f.target_count = 25;
-    f.seed = 8;
-    ClumpSpec proto;
-    s.clumps = random_clump_fill(f, s.clump_templates[0], proto, s.particles).value();
+    SimulationSettings s = test::turning_drum_bed(60, 25);
+    s.models.rolling = RollingModel::epsd;
+    s.time_step_s = 1e-5;
     return s;
   };
   Simulation original = test::make_simulation(settings());

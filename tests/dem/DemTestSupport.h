@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "dem/ClumpInsertion.h"
+#include "dem/RandomFill.h"
 #include "dem/Simulation.h"
 
 namespace plowshare::dem::test {
@@ -62,6 +64,29 @@ inline double resting_overlap(double e_star, double r, double weight_n) {
   return std::pow(3.0 * weight_n / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
 }
 
+struct RestingSphere {
+  Simulation sim;
+  double lever_m;  // centre to contact point
+};
+
+// A sphere of radius r resting on the floor z = 0 at its static overlap (exact-restitution
+// damping, g 9.81, dt 2e-6 s), its contact 2000 steps old: past the rolling gate.
+inline RestingSphere resting_sphere(const Material& m, RollingModel rolling, double r,
+                                    bool energy_ledger = false) {
+  SimulationSettings s;
+  s.materials = {m};
+  s.models.rolling = rolling;
+  s.models.damping = DampingModel::restitution_exact;
+  s.energy_ledger = energy_ledger;
+  s.walls = {floor_plane()};
+  const double delta = resting_overlap(effective_youngs(m), r, sphere_mass(m, r) * 9.81);
+  s.particles = {sphere({0, 0, r - delta}, r)};
+  s.time_step_s = 2e-6;
+  Simulation sim = make_simulation(s);
+  sim.run_steps(2000);
+  return {std::move(sim), r - 0.5 * delta};
+}
+
 }  // namespace plowshare::dem::test
 
 namespace plowshare::dem::test {
@@ -74,6 +99,46 @@ inline WallSettings box_wall(Vec3 lo, Vec3 hi, bool open_top) {
   w.max_m = hi;
   w.open_faces[5] = open_top;
   return w;
+}
+
+}  // namespace plowshare::dem::test
+
+namespace plowshare::dem::test {
+
+// A small drum (radius and length 10 mm, axis y through the origin) that reaches 20 rad/s in
+// 0.01 s, filled at random with `spheres` spheres of radius 0.8 to 1 mm and then `clumps` corn
+// starch grains of 2.4 mm; material e 0.5, mu 0.5, Crr 0.2, E 1e7 Pa; two threads even for so few.
+inline SimulationSettings turning_drum_bed(std::size_t spheres, std::size_t clumps) {
+  SimulationSettings s;
+  s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};
+  WallSettings drum;
+  drum.name = "drum";
+  drum.shape = WallShape::cylinder;
+  drum.axis_start_m = {0, 0, 0};
+  drum.axis_direction = {0, 1, 0};
+  drum.radius_m = 0.01;
+  drum.length_m = 0.01;
+  drum.rotation = RotationProfile{{0, 0, 0}, {0, 1, 0}, 0.01, 20.0, 0.0};
+  s.walls = {drum};
+  RandomFillSettings f;
+  f.region.shape = Region::Shape::cylinder;
+  f.region.axis_start_m = drum.axis_start_m;
+  f.region.axis_direction = drum.axis_direction;
+  f.region.radius_m = drum.radius_m;
+  f.region.length_m = drum.length_m;
+  f.min_radius_m = 0.8e-3;
+  f.max_radius_m = 1e-3;
+  f.target_count = spheres;
+  s.particles = random_fill(f).value();
+  if (clumps > 0) {
+    s.clump_templates = {corn_starch_clump(2.4e-3).value()};
+    f.target_count = clumps;
+    f.seed = 8;
+    s.clumps = random_clump_fill(f, s.clump_templates[0], ClumpSpec{}, s.particles).value();
+  }
+  s.threads = 2;
+  s.min_particles_per_thread = 1;
+  return s;
 }
 
 }  // namespace plowshare::dem::test

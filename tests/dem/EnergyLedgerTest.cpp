@@ -6,8 +6,6 @@
 #include <cmath>
 
 #include "DemTestSupport.h"
-#include "dem/ClumpInsertion.h"
-#include "dem/RandomFill.h"
 
 namespace plowshare::dem {
 namespace {
@@ -46,27 +44,11 @@ TEST(EnergyLedger, NormalImpactLosesOneMinusESquaredToTheDashpot) {
   }
 }
 
-// A sphere resting on the floor at its static overlap, the contact settled.
-Simulation resting_sphere(const Material& m, RollingModel rolling) {
-  SimulationSettings s;
-  s.materials = {m};
-  s.models.rolling = rolling;
-  s.models.damping = DampingModel::restitution_exact;
-  s.energy_ledger = true;
-  s.walls = {test::floor_plane()};
-  const double e_star = test::effective_youngs(m);
-  const double delta = test::resting_overlap(e_star, kR, test::sphere_mass(m, kR) * kG);
-  s.particles = {sphere({0, 0, kR - delta}, kR)};
-  s.time_step_s = 2e-6;
-  Simulation sim = test::make_simulation(s);
-  sim.run_steps(2000);
-  return sim;
-}
-
 TEST(EnergyLedger, SlidingSphereLosesTwoSeventhsToFrictionBeforeItRolls) {
   // v0 sliding without spin ends rolling at 5/7 v0: kinetic energy 5/7 of the start, so 2/7 of
   // it went into friction (solid sphere, I = 2/5 m R^2).
-  Simulation sim = resting_sphere(test_material(0.5, 0.3, 0.0, 1e8), RollingModel::none);
+  Simulation sim =
+      test::resting_sphere(test_material(0.5, 0.3, 0.0, 1e8), RollingModel::none, kR, true).sim;
   const double v0 = 0.5;
   sim.mutable_particles().velocity[0] = {v0, 0, 0};
   const double k0 = kinetic(sim);
@@ -83,12 +65,12 @@ TEST(EnergyLedger, CdtRollingTakesTheRollingSpheresEnergy) {
   // v0^2 / (2 a) with a = 5/7 Crr g; its work is the kinetic energy 7/10 m v0^2, and friction
   // (no slip) takes almost nothing.
   const double crr = 0.1;
-  Simulation sim = resting_sphere(test_material(0.5, 0.5, crr, 1e8), RollingModel::cdt);
+  auto rs = test::resting_sphere(test_material(0.5, 0.5, crr, 1e8), RollingModel::cdt, kR, true);
+  Simulation& sim = rs.sim;
   const double v0 = 0.1;
   ParticleStore& p = sim.mutable_particles();
-  const double lever = 0.5 * (kR + p.position[0].z);  // R - delta/2, the centre at R - delta
   p.velocity[0] = {v0, 0, 0};
-  p.omega[0] = {0, v0 / lever, 0};  // no slip at the contact point
+  p.omega[0] = {0, v0 / rs.lever_m, 0};  // no slip at the contact point
   const double k0 = kinetic(sim);
   const EnergyLedger before = sim.energy_ledger();
   const double stop_s = v0 / (5.0 / 7.0 * crr * kG);
@@ -104,39 +86,12 @@ TEST(EnergyLedger, DrumWithClumpsAndSpheresBalancesItsWork) {
   // A turning drum (analytic cylinder wall) of spheres and corn-starch clumps, on two threads:
   // the drum's work is the change of the bed's energy plus what the contacts took, so the
   // clumps' member contacts and the wall's own turning are accounted for.
-  SimulationSettings s;
-  s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};
+  SimulationSettings s = test::turning_drum_bed(60, 25);
   s.models.rolling = RollingModel::cdt;
   s.energy_ledger = true;
-  WallSettings drum;
-  drum.name = "drum";
-  drum.shape = WallShape::cylinder;
-  drum.axis_start_m = {0, 0, 0};
-  drum.axis_direction = {0, 1, 0};
-  drum.radius_m = 0.01;
-  drum.length_m = 0.01;
-  drum.rotation = RotationProfile{{0, 0, 0}, {0, 1, 0}, 0.01, 20.0, 0.0};
-  s.walls = {drum};
-  RandomFillSettings f;
-  f.region.shape = Region::Shape::cylinder;
-  f.region.axis_start_m = {0, 0, 0};
-  f.region.axis_direction = {0, 1, 0};
-  f.region.radius_m = 0.01;
-  f.region.length_m = 0.01;
-  f.min_radius_m = 0.8e-3;
-  f.max_radius_m = 1e-3;
-  f.target_count = 60;
-  s.particles = random_fill(f).value();
-  s.clump_templates = {corn_starch_clump(2.4e-3).value()};
-  f.target_count = 25;
-  f.seed = 8;
-  ClumpSpec proto;
-  s.clumps = random_clump_fill(f, s.clump_templates[0], proto, s.particles).value();
   // The safe limit, Hertz time / 20. The ledger is first order in the step (the dashpot's power
   // is taken at the half-step velocity): 0.77 % out here, 0.37 % at half the step, 3 % at 1e-5 s.
   s.time_step_s = 2.5e-6;
-  s.threads = 2;
-  s.min_particles_per_thread = 1;
   Simulation sim = test::make_simulation(s);
   const double e0 = sim.energies().total_j();
   sim.run_steps(80000);  // 0.2 s: the bed falls in; the drum reaches 20 rad/s in 0.01 s
@@ -144,7 +99,7 @@ TEST(EnergyLedger, DrumWithClumpsAndSpheresBalancesItsWork) {
   const double gain = sim.energies().total_j() - e0;
   ASSERT_GT(l.wall_work_j, 0.0);
   EXPECT_GT(l.absorbed_j(), 0.3 * l.wall_work_j);
-  EXPECT_NEAR((gain + l.absorbed_j()) / l.wall_work_j, 1.0, 0.015)
+  EXPECT_NEAR((gain + l.absorbed_j()) / l.wall_work_j, 1.0, 0.01)
       << "gain " << gain << " damping " << l.normal_damping_j << " tangential " << l.tangential_j
       << " rolling " << l.rolling_j;
 }

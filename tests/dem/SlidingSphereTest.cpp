@@ -13,25 +13,8 @@ using test::test_material;
 constexpr double kR = 2e-3;
 constexpr double kG = 9.81;
 
-struct RestingSphere {
-  Simulation sim;
-  double lever_m;  // centre to contact point
-};
-
-// A sphere resting on the floor at its static overlap, already past the rolling gate.
-RestingSphere resting_sphere(const Material& m, RollingModel rolling) {
-  SimulationSettings s;
-  s.materials = {m};
-  s.models.rolling = rolling;
-  s.models.damping = DampingModel::restitution_exact;
-  s.walls = {test::floor_plane()};
-  const double e_star = 1.0 / (2.0 * (1 - 0.09) / m.youngs_modulus_pa);
-  const double delta = test::resting_overlap(e_star, kR, test::sphere_mass(m, kR) * kG);
-  s.particles = {sphere({0, 0, kR - delta}, kR)};
-  s.time_step_s = 2e-6;
-  Simulation sim = test::make_simulation(s);
-  sim.run_steps(2000);  // contact age well past the gate
-  return {std::move(sim), kR - 0.5 * delta};
+test::RestingSphere resting_sphere(const Material& m, RollingModel rolling) {
+  return test::resting_sphere(m, rolling, kR);
 }
 
 TEST(SlidingSphere, SwitchesToRollingAtFiveSeventhsAtTheTheoreticalTime) {

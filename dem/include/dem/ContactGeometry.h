@@ -29,9 +29,6 @@ struct ContactState {
   double age_s = 0.0;    // how long the contact has lasted
 };
 
-// What the models produce: a force on i (on j it is the opposite), a torque-only force applied
-// at the contact point (rolling resistance of the paper's engine: no linear effect) and a pure
-// couple on i (on j it is the opposite).
 // Power the contact takes out of the relative motion of i and j, split by where it goes; filled
 // only when the energy ledger is on. The elastic normal part is left out: it is held in the Hertz
 // potential (EnergyReport::elastic_j). The tangential part includes what the tangential spring
@@ -42,6 +39,9 @@ struct ContactPower {
   double rolling_w = 0.0;
 };
 
+// What the models produce: a force on i (on j it is the opposite), a torque-only force applied
+// at the contact point (rolling resistance of the paper's engine: no linear effect) and a pure
+// couple on i (on j it is the opposite).
 struct ContactOutput {
   ContactPower absorbed;
   Vec3 force_on_i;

@@ -17,6 +17,11 @@ struct KeyedContact {
   ContactState state;
 };
 
+// The order of keyed contacts, by low id and then high id; import_keyed needs it.
+inline bool keyed_before(const KeyedContact& x, const KeyedContact& y) {
+  return x.low_id != y.low_id ? x.low_id < y.low_id : x.high_id < y.high_id;
+}
+
 // Per-pair state aligned with the neighbour list, carried across rebuilds by particle id.
 class ContactHistoryStore {
  public:
@@ -28,7 +33,8 @@ class ContactHistoryStore {
   // Active contacts (age > 0) of the current list, keyed by id, sorted by (low, high).
   std::vector<KeyedContact> export_keyed(const NeighborList& list,
                                          const ParticleStore& particles) const;
-  // Sizes the store to the list and fills it from keyed contacts (others start empty).
+  // Sizes the store to the list and fills it from keyed contacts sorted by keyed_before
+  // (others start empty).
   void import_keyed(const std::vector<KeyedContact>& keyed, const NeighborList& list,
                     const ParticleStore& particles, std::uint32_t id_count);
 

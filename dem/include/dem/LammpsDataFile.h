@@ -22,5 +22,4 @@ struct LammpsGranularData {
 // Errors name the file and line. Particles get material = atom type - 1.
 Result<LammpsGranularData> read_lammps_granular_data(const std::string& path);
 
-
 }  // namespace plowshare::dem

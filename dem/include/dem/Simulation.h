@@ -199,6 +199,12 @@ class Simulation {
   std::vector<Vec3> mesh_rest_centre_;
   std::vector<Vec3> mesh_world_centre_;
   std::vector<Vec3> mesh_bounding_centre_world_;  // the mesh's bounding ball, this step
+  // False when a sphere cannot touch mesh m (outside its bounding ball): most spheres of a bed
+  // are far from a blade, and this spares them the frame change and the grid query.
+  bool may_touch_mesh(std::size_t m, const Vec3& x, double radius_m) const {
+    const double reach = meshes_[m].bounding_radius_m() + radius_m;
+    return norm2(x - mesh_bounding_centre_world_[m]) <= reach * reach;
+  }
   void update_mesh_kinematics(double t_s);
   void advance_mesh_motions(double t_s, double dt_s);
   std::vector<Vec3> mesh_reference_;
