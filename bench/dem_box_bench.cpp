@@ -3,6 +3,12 @@
 // five walls, then a fixed number of steps at dt = 1e-5 s is timed for each thread count.
 //
 //   dem_box_bench [N=20000] [timed_steps=5000] [threads=1,2] [settle_s=0.4] [skin_m=0.001]
+//                 [bed_checkpoint] [final_checkpoint]
+//
+// With bed_checkpoint the settled bed is read from that file when it exists (and written to it
+// when not), so that two builds can be timed alternately from one bed without settling again;
+// final_checkpoint receives the state after the timed steps, so that two builds can be compared
+// bit for bit (cmp of the two files).
 #include <omp.h>
 
 #include <time.h>
@@ -11,12 +17,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "dem/Checkpoint.h"
 #include "dem/RandomFill.h"
 #include "dem/Simulation.h"
 
@@ -54,6 +62,8 @@ int main(int argc, char** argv) {
   const std::vector<int> thread_counts = parse_threads(argc > 3 ? argv[3] : "1,2");
   const double settle_s = argc > 4 ? std::atof(argv[4]) : 0.4;
   const double skin_m = argc > 5 ? std::atof(argv[5]) : 0.001;
+  const std::string bed_checkpoint = argc > 6 ? argv[6] : "";
+  const std::string final_checkpoint = argc > 7 ? argv[7] : "";
 
   const double r = 0.002;
   const double d = 2 * r;
@@ -95,12 +105,26 @@ int main(int argc, char** argv) {
     return 1;
   }
   Simulation sim = std::move(created).value();
-  const auto t0 = std::chrono::steady_clock::now();
-  sim.run_steps(std::uint64_t(std::llround(settle_s / 5e-5)));
-  const double settle_wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("# box side %.3f m, settled %.2f s of physics in %.1f s wall (%d threads)\n", side,
-              settle_s, settle_wall, sim.threads());
+  if (!bed_checkpoint.empty() && std::filesystem::exists(bed_checkpoint)) {
+    if (auto error = read_checkpoint(bed_checkpoint, sim)) {
+      std::fprintf(stderr, "bed: %s\n", error->c_str());
+      return 1;
+    }
+    std::printf("# box side %.3f m, settled bed read from %s\n", side, bed_checkpoint.c_str());
+  } else {
+    const auto t0 = std::chrono::steady_clock::now();
+    sim.run_steps(std::uint64_t(std::llround(settle_s / 5e-5)));
+    const double settle_wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("# box side %.3f m, settled %.2f s of physics in %.1f s wall (%d threads)\n",
+                side, settle_s, settle_wall, sim.threads());
+    if (!bed_checkpoint.empty()) {
+      if (auto error = write_checkpoint(sim, bed_checkpoint)) {
+        std::fprintf(stderr, "bed: %s\n", error->c_str());
+        return 1;
+      }
+    }
+  }
 
   // Continue at the production step: a fresh engine from the settled state, dt = 1e-5 s.
   SimulationSettings m = s;
@@ -127,6 +151,12 @@ int main(int argc, char** argv) {
                 double(timed.memory_bytes()) / double(n), resident_megabytes(),
                 timed.neighbour_rebuilds() - rebuilds0, double(timed.pair_count()) / double(n), cpu);
     std::fflush(stdout);
+  }
+  if (!final_checkpoint.empty()) {
+    if (auto error = write_checkpoint(timed, final_checkpoint)) {
+      std::fprintf(stderr, "final: %s\n", error->c_str());
+      return 1;
+    }
   }
   return 0;
 }

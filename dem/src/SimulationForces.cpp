@@ -290,6 +290,7 @@ void Simulation::compute_forces(double history_dt_s) {
   std::vector<std::uint8_t>& active = history_.active();
   const ContactModelSettings& models = settings_.models;
   const double dt = history_dt_s;
+  touching_pairs_.resize(std::size_t(t_count));
 
 #pragma omp parallel num_threads(t_count)
   {
@@ -315,60 +316,34 @@ void Simulation::compute_forces(double history_dt_s) {
     unsigned* mc = thread_mesh_count_.data() + tid * mesh_count_stride;
     Vec3* mft = thread_mesh_force_torque_.data() + tid * mesh_vec_stride;
     ThreadLedger* ledger = ledger_on ? &thread_ledger_[tid] : nullptr;
-    for (std::uint32_t i = b0; i < b1; ++i) {
-      Vec3 fi{};
-      Vec3 ti{};
-      if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
-      if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
-      const Vec3 xi = p.position[i];
-      const double ri = p.radius[i];
-      const std::uint32_t mi = p.material[i];
-      for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
-        const std::uint32_t j = partner[k];
-        const Vec3 d = p.position[j] - xi;
-        const double dist2 = norm2(d);
-        const double rsum = ri + p.radius[j];
-        if (dist2 >= rsum * rsum) {
-          if (active[k]) {
-            states[k] = {};
-            active[k] = 0;
+    TouchingPairs& pairs = touching_pairs_[tid];
+    for (std::uint32_t block = b0; block < b1; block += kRowsPerBlock) {
+      const std::uint32_t block_end = std::min<std::uint32_t>(block + kRowsPerBlock, b1);
+      pp_contacts += pairs.collect(p, rows, partner, block, block_end, states, active);
+      pairs.evaluate(p, materials_, models, states, dt, ledger_on);
+      std::size_t c = 0;
+      for (std::uint32_t i = block; i < block_end; ++i) {
+        Vec3 fi{};
+        Vec3 ti{};
+        if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
+        if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
+        for (const std::size_t row_end = pairs.row_end(i - block); c < row_end; ++c) {
+          if (ledger_on) ledger->add(pairs.absorbed(c));
+          const Vec3 f = pairs.force_on_first(c);
+          fi += f;
+          ti += pairs.torque_on_first(c);
+          const std::uint32_t j = pairs.second(c);
+          if (j < b1) {
+            p.force[j] -= f;
+            p.torque[j] += pairs.torque_on_second(c);
+          } else {
+            spill_f[j - b1] -= f;
+            spill_t[j - b1] += pairs.torque_on_second(c);
           }
-          continue;
         }
-        active[k] = 1;
-        ++pp_contacts;
-        const double dist = std::sqrt(dist2);
-        ContactGeometry g;
-        g.normal = d * (1.0 / dist);
-        g.overlap_m = rsum - dist;
-        const double rj = p.radius[j];
-        g.effective_radius_m = ri * rj / rsum;
-        g.effective_mass_kg = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-        g.lever_i = (ri - 0.5 * g.overlap_m) * g.normal;
-        const Vec3 lever_j = (-(rj - 0.5 * g.overlap_m)) * g.normal;
-        const Vec3 spin_i = cross(p.omega[i], g.lever_i);
-        const Vec3 spin_j = cross(p.omega[j], lever_j);
-        g.relative_velocity = p.velocity[i] + spin_i - p.velocity[j] - spin_j;
-        g.rolling_velocity = spin_j - spin_i;
-        g.relative_omega = p.omega[i] - p.omega[j];
-        g.cdt_spin = g.relative_omega;
-        const ContactOutput out = evaluate_contact(
-            g, materials_.particle_pair(mi, p.material[j]), models, states[k], dt, ledger_on);
-        if (ledger_on) ledger->add(out.absorbed);
-        const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
-        fi += out.force_on_i;
-        ti += cross(g.lever_i, lever_force) + out.couple_on_i;
-        const Vec3 tj = cross(lever_j, -lever_force) - out.couple_on_i;
-        if (j < b1) {
-          p.force[j] -= out.force_on_i;
-          p.torque[j] += tj;
-        } else {
-          spill_f[j - b1] -= out.force_on_i;
-          spill_t[j - b1] += tj;
-        }
+        p.force[i] += fi;
+        p.torque[i] += ti;
       }
-      p.force[i] += fi;
-      p.torque[i] += ti;
     }
     thread_counts_[tid * 3 + 0] = pp_contacts;
     thread_counts_[tid * 3 + 2] = overflow;

@@ -24,6 +24,8 @@ class MaterialTable {
   const PairCoefficients& wall_pair(unsigned particle_material, unsigned wall_material) const {
     return wall_pairs_[particle_material * count_ + wall_material];
   }
+  // The particle pairs as one row-major table: the pair (a, b) is entry a * size() + b.
+  const PairCoefficients* particle_pair_table() const { return particle_pairs_.data(); }
   const Material& material(unsigned i) const { return materials_[i]; }
   unsigned size() const { return count_; }
 

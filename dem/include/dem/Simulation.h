@@ -13,6 +13,7 @@
 #include "dem/Result.h"
 #include "dem/SimulationSettings.h"
 #include "dem/TimeStepEstimate.h"
+#include "dem/TouchingPairs.h"
 #include "dem/WallFace.h"
 #include "dem/WallLoad.h"
 
@@ -260,6 +261,10 @@ class Simulation {
   std::vector<unsigned> thread_wall_count_;
   std::vector<std::size_t> thread_counts_;
   std::vector<ThreadLedger> thread_ledger_;
+  // Per thread: the touching sphere pairs of the block of rows in hand (TouchingPairs.h). A
+  // block's results stay in cache between the passes.
+  static constexpr std::uint32_t kRowsPerBlock = 128;
+  std::vector<TouchingPairs> touching_pairs_;
   EnergyLedger energy_ledger_;
 
   TimeStepAdvice advice_;

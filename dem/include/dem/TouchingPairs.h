@@ -1,0 +1,92 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dem/ContactGeometry.h"
+#include "dem/ContactModelSettings.h"
+#include "dem/MaterialTable.h"
+#include "dem/ParticleStore.h"
+
+namespace plowshare::dem {
+
+// The sphere-pair contacts of a block of neighbour-list rows, taken in passes so that the
+// contact law runs over touching pairs only, as one loop without branches that the compiler
+// turns into SIMD code (about half the pairs of a Verlet list are apart, and the one-pass loop
+// is a chain of square roots and divisions per contact that no core overlaps well):
+//   1. `collect`: the rows of the block; touching pairs are kept, separated ones lose their
+//      history;
+//   2. `evaluate`: the contact law over the touching pairs, results kept per contact. The
+//      default models (Hertz, restitution damping, Mindlin, constant-torque or cdt rolling or
+//      none) run in the batch kernel (TouchingPairs.cpp), which does the scalar kernel's
+//      operations in the scalar kernel's order, so both give the same bits; other models and
+//      runs with the energy ledger take the scalar kernel (ContactKernel.h) contact by contact;
+//   3. the caller sums the results into the particles in list order, so the sums are the
+//      same, bit for bit, as those of one pass.
+// One per thread, reused every step; its arrays only grow.
+class alignas(64) TouchingPairs {
+ public:
+  // Pass 1 over rows [row_begin, row_stop) of the list (rows, partner): touching pairs are kept
+  // and marked active; pairs that are apart lose their history. Returns the touching count.
+  std::size_t collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
+                      const std::vector<std::uint32_t>& partner, std::uint32_t row_begin,
+                      std::uint32_t row_stop, std::vector<ContactState>& states,
+                      std::vector<std::uint8_t>& active);
+  // Pass 2: the contact law for every collected pair.
+  void evaluate(const ParticleStore& p, const MaterialTable& materials,
+                const ContactModelSettings& models, std::vector<ContactState>& states,
+                double dt_s, bool ledger);
+  // True when `evaluate` takes the batch kernel for these settings.
+  static bool batch_kernel_covers(const ContactModelSettings& models, bool ledger);
+
+  std::size_t count() const { return count_; }
+  // Per row of the block: the end of its touching pairs.
+  std::uint32_t row_end(std::uint32_t row_in_block) const { return row_end_[row_in_block]; }
+  std::uint32_t second(std::size_t c) const { return second_[c]; }
+  Vec3 force_on_first(std::size_t c) const { return load(pack_of(c), kFx, c % kPack); }
+  Vec3 torque_on_first(std::size_t c) const { return load(pack_of(c), kTix, c % kPack); }
+  Vec3 torque_on_second(std::size_t c) const { return load(pack_of(c), kTjx, c % kPack); }
+
+  // Contacts go in packs of kPack: within a pack, one run of kPack doubles per scalar, so that
+  // each scalar of a pack is one SIMD register and a pack is one stretch of memory.
+  static constexpr std::size_t kPack = 8;
+  enum Lane : std::size_t {
+    kDx, kDy, kDz,  // position of j minus position of i
+    kRi, kRj, kMi, kMj,
+    kVix, kViy, kViz, kVjx, kVjy, kVjz,
+    kWix, kWiy, kWiz, kWjx, kWjy, kWjz,
+    kTx, kTy, kTz, kAge,  // history in, history out
+    kFx, kFy, kFz,        // force on i
+    kTix, kTiy, kTiz,     // torque on i
+    kTjx, kTjy, kTjz,     // torque on j
+    kLaneCount
+  };
+  static constexpr std::size_t kPackDoubles = kLaneCount * kPack;
+  static Vec3 load(const double* pack, std::size_t field, std::size_t l) {
+    return {pack[field * kPack + l], pack[(field + 1) * kPack + l], pack[(field + 2) * kPack + l]};
+  }
+  const ContactPower& absorbed(std::size_t c) const { return absorbed_[c]; }
+
+ private:
+  const double* pack_of(std::size_t c) const { return packs_.data() + (c / kPack) * kPackDoubles; }
+  void reserve(std::size_t pairs, std::size_t rows);
+  void evaluate_scalar(const ParticleStore& p, const MaterialTable& materials,
+                       const ContactModelSettings& models, std::vector<ContactState>& states,
+                       double dt_s, bool ledger);
+  void evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
+                      const ContactModelSettings& models, std::vector<ContactState>& states,
+                      double dt_s);
+
+  std::vector<std::uint32_t> list_index_;  // k of the pair in the neighbour list
+  std::vector<std::uint32_t> first_;       // i
+  std::vector<std::uint32_t> second_;      // j
+  std::vector<std::uint32_t> row_end_;
+  std::vector<ContactPower> absorbed_;  // filled only with the energy ledger
+  // Packs of contacts (TouchingPairs.cpp): the batch kernel's inputs and both kernels' results.
+  std::vector<double> packs_;
+  std::vector<std::uint32_t> pair_coefficients_;
+  std::size_t capacity_ = 0;
+  std::size_t count_ = 0;
+};
+
+}  // namespace plowshare::dem

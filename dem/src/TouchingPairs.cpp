@@ -1,0 +1,295 @@
+#include "dem/TouchingPairs.h"
+
+#include <cmath>
+
+#include "dem/ContactKernel.h"
+#include "dem/HertzNormal.h"
+#include "dem/RestitutionDashpot.h"
+
+namespace plowshare::dem {
+namespace {
+
+inline Vec3 pick(bool take_a, const Vec3& a, const Vec3& b) {
+  Vec3 out;
+  out.x = take_a ? a.x : b.x;
+  out.y = take_a ? a.y : b.y;
+  out.z = take_a ? a.z : b.z;
+  return out;
+}
+
+constexpr std::size_t kPack = TouchingPairs::kPack;
+constexpr std::size_t kPackDoubles = TouchingPairs::kPackDoubles;
+using Lane = TouchingPairs::Lane;
+using enum TouchingPairs::Lane;
+
+inline double& lane(double* packs, std::size_t c, std::size_t field) {
+  return packs[(c / kPack) * kPackDoubles + field * kPack + c % kPack];
+}
+inline Vec3 load(const double* pack, std::size_t field, std::size_t l) {
+  return TouchingPairs::load(pack, field, l);
+}
+inline void store(double* pack, std::size_t field, std::size_t l, const Vec3& v) {
+  pack[field * kPack + l] = v.x;
+  pack[(field + 1) * kPack + l] = v.y;
+  pack[(field + 2) * kPack + l] = v.z;
+}
+// The contact law of ContactKernel.h for sphere pairs, with its branches written as selects so
+// that the loop runs as SIMD code. Each line does what the scalar slot function does, in the
+// same order, so that the results are the same bits (the engine is built without contraction
+// into fused multiply-adds); RollingModel and damping are template arguments, as each run has one.
+template <RollingModel kRolling, bool kDamped>
+void batch_contact_law(double* __restrict packs, std::size_t pack_count,
+                       const std::uint32_t* __restrict pair_index,
+                       const PairCoefficients* __restrict table, bool wait_collision_time,
+                       double dt_s) {
+  for (std::size_t pk = 0; pk < pack_count; ++pk) {
+  double* __restrict pack = packs + pk * kPackDoubles;
+  const std::uint32_t* __restrict pack_pairs = pair_index + pk * kPack;
+// ivdep, not omp simd: omp simd keeps the Vec3 temporaries as per-lane arrays in memory, which
+// GCC 12 then fails to vectorize; each lane writes only its own results.
+#pragma GCC ivdep
+  for (std::size_t l = 0; l < kPack; ++l) {
+    const PairCoefficients& cc = table[pack_pairs[l]];
+    const Vec3 d = load(pack, kDx, l);
+    const double ri = pack[kRi * kPack + l];
+    const double rj = pack[kRj * kPack + l];
+    const double mi = pack[kMi * kPack + l];
+    const double mj = pack[kMj * kPack + l];
+    // Geometry, as the pair loop builds ContactGeometry.
+    const double dist = std::sqrt(norm2(d));
+    const double rsum = ri + rj;
+    const Vec3 n = d * (1.0 / dist);
+    const double overlap = rsum - dist;
+    const double r_star = ri * rj / rsum;
+    const double m_star = mi * mj / (mi + mj);
+    const Vec3 lever_i = (ri - 0.5 * overlap) * n;
+    const Vec3 lever_j = (-(rj - 0.5 * overlap)) * n;
+    const Vec3 wi = load(pack, kWix, l);
+    const Vec3 wj = load(pack, kWjx, l);
+    const Vec3 spin_i = cross(wi, lever_i);
+    const Vec3 spin_j = cross(wj, lever_j);
+    const Vec3 relative_velocity =
+        load(pack, kVix, l) + spin_i - load(pack, kVjx, l) - spin_j;
+    const Vec3 rolling_velocity = spin_j - spin_i;
+    const Vec3 relative_omega = wi - wj;
+
+    // Normal: Hertz and the restitution dashpot.
+    const double sqrt_rd = std::sqrt(r_star * overlap);
+    const double vn = dot(relative_velocity, n);
+    const double elastic_fn = HertzNormal::elastic_force_n(cc, sqrt_rd, overlap);
+    double fn = elastic_fn;
+    double root_rd_m = 0.0;
+    if constexpr (kDamped) {
+      root_rd_m = std::sqrt(sqrt_rd * m_star);
+      fn += RestitutionDashpot::normal_coefficient(cc, root_rd_m) * vn;
+    }
+    const double fn_abs = std::fabs(fn);
+    Vec3 force = -fn * n;
+
+    // Tangential: MindlinTangential::force with rotate_onto_plane, as selects.
+    const Vec3 vt = relative_velocity - vn * n;
+    const double gamma_t = kDamped ? RestitutionDashpot::tangential_coefficient(cc, root_rd_m) : 0.0;
+    Vec3 xi = load(pack, kTx, l);
+    const double len2_old = norm2(xi);
+    const Vec3 projected = xi - dot(xi, n) * n;
+    const double len2_new = norm2(projected);
+    const Vec3 rescaled = projected * std::sqrt(len2_old / len2_new);
+    xi = pick(len2_old <= 0.0, xi, pick(len2_new > 0.0, rescaled, projected));
+    xi += dt_s * vt;
+    const double kt = 8.0 * cc.effective_shear_pa * sqrt_rd;
+    Vec3 ft = -kt * xi - gamma_t * vt;
+    const double ft_mag2 = norm2(ft);
+    const double ft_max = cc.friction * fn_abs;
+    const bool sliding = ft_mag2 > ft_max * ft_max;
+    const Vec3 ft_capped = ft * (ft_max / std::sqrt(ft_mag2));
+    const Vec3 xi_capped = (-1.0 / kt) * (ft_capped + gamma_t * vt);
+    ft = pick(sliding, ft_capped, ft);
+    xi = pick(sliding, xi_capped, xi);
+    force += ft;
+    store(pack, kTx, l, xi);
+
+    // Rolling (RollingResistance.h).
+    Vec3 torque_only_force{};
+    Vec3 couple{};
+    const bool rolling_on = cc.rolling_resistance > 0.0;
+    const double age = pack[kAge * kPack + l];
+    if constexpr (kRolling == RollingModel::constant_torque) {
+      // Gate: age > gate sqrt(m*) / R*^{1/8}, raised to the eighth power.
+      const double a2 = age * age, a4 = a2 * a2;
+      const double g2 = cc.rolling_gate_factor * cc.rolling_gate_factor, g4 = g2 * g2;
+      const double m2 = m_star * m_star;
+      const bool open = !wait_collision_time | !(cc.rolling_gate_factor > 0.0) |
+                        (a4 * a4 * r_star > g4 * g4 * m2 * m2);
+      const double vr2 = norm2(rolling_velocity);
+      const Vec3 f = (cc.rolling_resistance * fn_abs / std::sqrt(vr2)) * rolling_velocity;
+      torque_only_force = pick(rolling_on & open & (vr2 > 1e-30), f, Vec3{});
+    } else if constexpr (kRolling == RollingModel::cdt) {
+      const double w2 = norm2(relative_omega);
+      const Vec3 m =
+          (-cc.rolling_resistance * elastic_fn * r_star / std::sqrt(w2)) * relative_omega;
+      couple = pick(rolling_on & (w2 > 0.0), m - dot(m, n) * n, Vec3{});
+    }
+    pack[kAge * kPack + l] = age + dt_s;
+
+    const Vec3 lever_force = force + torque_only_force;
+    store(pack, kFx, l, force);
+    store(pack, kTix, l, cross(lever_i, lever_force) + couple);
+    store(pack, kTjx, l, cross(lever_j, -lever_force) - couple);
+  }
+  }
+}
+
+using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*,
+                          bool, double);
+
+template <RollingModel kRolling>
+BatchLaw batch_law_for(bool damped) {
+  return damped ? &batch_contact_law<kRolling, true> : &batch_contact_law<kRolling, false>;
+}
+
+}  // namespace
+
+void TouchingPairs::reserve(std::size_t pairs, std::size_t rows) {
+  if (capacity_ < pairs) {
+    // Rounded up so that small changes in the contact count do not reallocate.
+    capacity_ = (pairs + 255) / 256 * 256;
+    list_index_.resize(capacity_);
+    first_.resize(capacity_);
+    second_.resize(capacity_);
+    absorbed_.resize(capacity_);
+    pair_coefficients_.resize(capacity_ + kPack);
+    packs_.resize((capacity_ / kPack + 1) * kPackDoubles);
+  }
+  if (row_end_.size() < rows) row_end_.resize(rows);
+}
+
+std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
+                                   const std::vector<std::uint32_t>& partner,
+                                   std::uint32_t row_begin, std::uint32_t row_stop,
+                                   std::vector<ContactState>& states,
+                                   std::vector<std::uint8_t>& active) {
+  reserve(rows[row_stop] - rows[row_begin], row_stop - row_begin);
+  std::size_t n = 0;
+  for (std::uint32_t i = row_begin; i < row_stop; ++i) {
+    const Vec3 xi = p.position[i];
+    const double ri = p.radius[i];
+    for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double rsum = ri + p.radius[j];
+      const bool touching = norm2(p.position[j] - xi) < rsum * rsum;
+      // Written every time, kept only when touching: no branch on the outcome.
+      list_index_[n] = k;
+      first_[n] = i;
+      second_[n] = j;
+      n += touching ? 1 : 0;
+      // Rarely true, and one branch: the outcome of the distance test alone is a coin toss.
+      if (active[k] & !touching) states[k] = {};
+      active[k] = touching ? 1 : 0;
+    }
+    row_end_[i - row_begin] = std::uint32_t(n);
+  }
+  count_ = n;
+  return n;
+}
+
+bool TouchingPairs::batch_kernel_covers(const ContactModelSettings& models, bool ledger) {
+  return !ledger && models.normal == NormalModel::hertz &&
+         models.tangential == TangentialModel::mindlin &&
+         (models.rolling == RollingModel::none || models.rolling == RollingModel::constant_torque ||
+          models.rolling == RollingModel::cdt);
+}
+
+void TouchingPairs::evaluate(const ParticleStore& p, const MaterialTable& materials,
+                             const ContactModelSettings& models, std::vector<ContactState>& states,
+                             double dt_s, bool ledger) {
+  if (count_ > 0 && batch_kernel_covers(models, ledger))
+    evaluate_batch(p, materials, models, states, dt_s);
+  else
+    evaluate_scalar(p, materials, models, states, dt_s, ledger);
+}
+
+void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable& materials,
+                                    const ContactModelSettings& models,
+                                    std::vector<ContactState>& states, double dt_s, bool ledger) {
+  for (std::size_t c = 0; c < count_; ++c) {
+    const std::uint32_t i = first_[c];
+    const std::uint32_t j = second_[c];
+    const Vec3 d = p.position[j] - p.position[i];
+    const double dist = std::sqrt(norm2(d));
+    const double ri = p.radius[i];
+    const double rj = p.radius[j];
+    const double rsum = ri + rj;
+    ContactGeometry g;
+    g.normal = d * (1.0 / dist);
+    g.overlap_m = rsum - dist;
+    g.effective_radius_m = ri * rj / rsum;
+    g.effective_mass_kg = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+    g.lever_i = (ri - 0.5 * g.overlap_m) * g.normal;
+    const Vec3 lever_j = (-(rj - 0.5 * g.overlap_m)) * g.normal;
+    const Vec3 spin_i = cross(p.omega[i], g.lever_i);
+    const Vec3 spin_j = cross(p.omega[j], lever_j);
+    g.relative_velocity = p.velocity[i] + spin_i - p.velocity[j] - spin_j;
+    g.rolling_velocity = spin_j - spin_i;
+    g.relative_omega = p.omega[i] - p.omega[j];
+    g.cdt_spin = g.relative_omega;
+    const ContactOutput out = evaluate_contact(
+        g, materials.particle_pair(p.material[i], p.material[j]), models, states[list_index_[c]],
+        dt_s, ledger);
+    const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
+    double* pack = packs_.data() + (c / kPack) * kPackDoubles;
+    const std::size_t l = c % kPack;
+    store(pack, kFx, l, out.force_on_i);
+    store(pack, kTix, l, cross(g.lever_i, lever_force) + out.couple_on_i);
+    store(pack, kTjx, l, cross(lever_j, -lever_force) - out.couple_on_i);
+    if (ledger) absorbed_[c] = out.absorbed;
+  }
+}
+
+void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
+                                   const ContactModelSettings& models,
+                                   std::vector<ContactState>& states, double dt_s) {
+  double* packs = packs_.data();
+  const unsigned material_count = materials.size();
+  for (std::size_t c = 0; c < count_; ++c) {
+    const std::uint32_t i = first_[c];
+    const std::uint32_t j = second_[c];
+    double* pack = packs + (c / kPack) * kPackDoubles;
+    const std::size_t l = c % kPack;
+    store(pack, kDx, l, p.position[j] - p.position[i]);
+    pack[kRi * kPack + l] = p.radius[i];
+    pack[kRj * kPack + l] = p.radius[j];
+    pack[kMi * kPack + l] = p.mass[i];
+    pack[kMj * kPack + l] = p.mass[j];
+    store(pack, kVix, l, p.velocity[i]);
+    store(pack, kVjx, l, p.velocity[j]);
+    store(pack, kWix, l, p.omega[i]);
+    store(pack, kWjx, l, p.omega[j]);
+    const ContactState& s = states[list_index_[c]];
+    store(pack, kTx, l, s.tangential_m);
+    pack[kAge * kPack + l] = s.age_s;
+    pair_coefficients_[c] = p.material[i] * material_count + p.material[j];
+  }
+  // The last pack is filled up with copies of the last contact; their results are dropped.
+  const std::size_t pack_count = (count_ + kPack - 1) / kPack;
+  for (std::size_t c = count_; c < pack_count * kPack; ++c) {
+    for (std::size_t f = 0; f < TouchingPairs::kLaneCount; ++f) lane(packs, c, f) = lane(packs, count_ - 1, f);
+    pair_coefficients_[c] = pair_coefficients_[count_ - 1];
+  }
+  const bool damped = models.damping != DampingModel::none;
+  BatchLaw law = batch_law_for<RollingModel::none>(damped);
+  if (models.rolling == RollingModel::constant_torque)
+    law = batch_law_for<RollingModel::constant_torque>(damped);
+  else if (models.rolling == RollingModel::cdt)
+    law = batch_law_for<RollingModel::cdt>(damped);
+  law(packs, pack_count, pair_coefficients_.data(), materials.particle_pair_table(),
+      models.constant_torque.wait_collision_time, dt_s);
+  for (std::size_t c = 0; c < count_; ++c) {
+    const double* pack = packs + (c / kPack) * kPackDoubles;
+    const std::size_t l = c % kPack;
+    ContactState& s = states[list_index_[c]];
+    s.tangential_m = load(pack, kTx, l);
+    s.age_s = pack[kAge * kPack + l];
+  }
+}
+
+}  // namespace plowshare::dem

@@ -1,0 +1,76 @@
+// The batch contact kernel (TouchingPairs.cpp, SIMD over packs of contacts) against the scalar
+// kernel (ContactKernel.h) that runs with the energy ledger on: a run must give the same bits
+// either way, for every model combination the batch kernel covers, with two materials and
+// several radii, on two threads.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "DemTestSupport.h"
+#include "dem/TouchingPairs.h"
+
+namespace plowshare::dem {
+namespace {
+
+struct Combination {
+  const char* name;
+  RollingModel rolling;
+  DampingModel damping;
+  bool wait_collision_time;
+};
+
+ParticleStore run(SimulationSettings s, bool ledger) {
+  s.energy_ledger = ledger;
+  Simulation sim = test::make_simulation(s);
+  sim.run_steps(3000);
+  ParticleStore p = sim.particles();
+  // Compare in id order: both runs sort alike, but say so rather than rely on it.
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t k = 0; k < p.size(); ++k) order[p.id[k]] = std::uint32_t(k);
+  p.permute(order);
+  return p;
+}
+
+bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+class BatchKernel : public ::testing::TestWithParam<Combination> {};
+
+TEST_P(BatchKernel, GivesTheScalarKernelsBits) {
+  const Combination& c = GetParam();
+  SimulationSettings s = test::turning_drum_bed(250, 0);
+  s.models.rolling = c.rolling;
+  s.models.damping = c.damping;
+  s.models.constant_torque.wait_collision_time = c.wait_collision_time;
+  // A second material on every third sphere: the kernel reads its pair's coefficients.
+  s.materials.push_back(test::test_material(0.3, 0.8, 0.4, 3e7));
+  for (std::size_t k = 0; k < s.particles.size(); k += 3) s.particles[k].material = 1;
+  ASSERT_TRUE(TouchingPairs::batch_kernel_covers(s.models, false));
+  ASSERT_FALSE(TouchingPairs::batch_kernel_covers(s.models, true));
+
+  const ParticleStore batch = run(s, false);
+  const ParticleStore scalar = run(s, true);
+  EXPECT_TRUE(same_bits(batch.position, scalar.position));
+  EXPECT_TRUE(same_bits(batch.velocity, scalar.velocity));
+  EXPECT_TRUE(same_bits(batch.omega, scalar.omega));
+  // The run must have had contacts and motion for the comparison to mean anything.
+  double moved = 0.0;
+  for (std::size_t k = 0; k < batch.size(); ++k) moved += norm(batch.velocity[k]);
+  EXPECT_GT(moved / double(batch.size()), 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, BatchKernel,
+    ::testing::Values(
+        Combination{"ConstantTorqueGated", RollingModel::constant_torque,
+                    DampingModel::restitution_paper, true},
+        Combination{"ConstantTorqueUngated", RollingModel::constant_torque,
+                    DampingModel::restitution_exact, false},
+        Combination{"Cdt", RollingModel::cdt, DampingModel::restitution_paper, true},
+        Combination{"NoRolling", RollingModel::none, DampingModel::restitution_paper, true},
+        Combination{"Undamped", RollingModel::constant_torque, DampingModel::none, true}),
+    [](const ::testing::TestParamInfo<Combination>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace plowshare::dem
