@@ -169,24 +169,38 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
                                    std::vector<ContactState>& states,
                                    std::vector<std::uint8_t>& active) {
   reserve(rows[row_stop] - rows[row_begin], row_stop - row_begin);
+  // Raw pointers in locals: the byte stores to `active` may alias anything in memory, and the
+  // vectors' own pointers would otherwise be reloaded after each of them.
+  const Vec3* __restrict position = p.position.data();
+  const double* __restrict radius = p.radius.data();
+  const std::uint32_t* __restrict row = rows.data();
+  const std::uint32_t* __restrict partner_of = partner.data();
+  ContactState* __restrict state = states.data();
+  std::uint8_t* __restrict live = active.data();
+  std::uint32_t* __restrict list_index = list_index_.data();
+  std::uint32_t* __restrict first = first_.data();
+  std::uint32_t* __restrict second = second_.data();
+  std::uint32_t* __restrict row_end = row_end_.data();
   std::size_t n = 0;
   for (std::uint32_t i = row_begin; i < row_stop; ++i) {
-    const Vec3 xi = p.position[i];
-    const double ri = p.radius[i];
-    for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      const double rsum = ri + p.radius[j];
-      const bool touching = norm2(p.position[j] - xi) < rsum * rsum;
+    const Vec3 xi = position[i];
+    const double ri = radius[i];
+    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+      const std::uint32_t j = partner_of[k];
+      const double rsum = ri + radius[j];
+      const bool touching = norm2(position[j] - xi) < rsum * rsum;
       // Written every time, kept only when touching: no branch on the outcome.
-      list_index_[n] = k;
-      first_[n] = i;
-      second_[n] = j;
+      list_index[n] = k;
+      first[n] = i;
+      second[n] = j;
       n += touching ? 1 : 0;
       // Rarely true, and one branch: the outcome of the distance test alone is a coin toss.
-      if (active[k] & !touching) states[k] = {};
-      active[k] = touching ? 1 : 0;
+      if (live[k] & !touching) state[k] = {};
+      live[k] = touching ? 1 : 0;
+      // The history array is larger than the caches: have its line on the way for pass 2.
+      __builtin_prefetch(&state[k], 1);
     }
-    row_end_[i - row_begin] = std::uint32_t(n);
+    row_end[i - row_begin] = std::uint32_t(n);
   }
   count_ = n;
   return n;
@@ -248,31 +262,44 @@ void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable&
 void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
                                    const ContactModelSettings& models,
                                    std::vector<ContactState>& states, double dt_s) {
-  double* packs = packs_.data();
+  double* __restrict packs = packs_.data();
   const unsigned material_count = materials.size();
-  for (std::size_t c = 0; c < count_; ++c) {
-    const std::uint32_t i = first_[c];
-    const std::uint32_t j = second_[c];
+  const Vec3* __restrict position = p.position.data();
+  const Vec3* __restrict velocity = p.velocity.data();
+  const Vec3* __restrict omega = p.omega.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict mass = p.mass.data();
+  const std::uint32_t* __restrict material = p.material.data();
+  const ContactState* __restrict state = states.data();
+  const std::uint32_t* __restrict first = first_.data();
+  const std::uint32_t* __restrict second = second_.data();
+  const std::uint32_t* __restrict list_index = list_index_.data();
+  std::uint32_t* __restrict pair_coefficients = pair_coefficients_.data();
+  const std::size_t count = count_;
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::uint32_t i = first[c];
+    const std::uint32_t j = second[c];
     double* pack = packs + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;
-    store(pack, kDx, l, p.position[j] - p.position[i]);
-    pack[kRi * kPack + l] = p.radius[i];
-    pack[kRj * kPack + l] = p.radius[j];
-    pack[kMi * kPack + l] = p.mass[i];
-    pack[kMj * kPack + l] = p.mass[j];
-    store(pack, kVix, l, p.velocity[i]);
-    store(pack, kVjx, l, p.velocity[j]);
-    store(pack, kWix, l, p.omega[i]);
-    store(pack, kWjx, l, p.omega[j]);
-    const ContactState& s = states[list_index_[c]];
+    store(pack, kDx, l, position[j] - position[i]);
+    pack[kRi * kPack + l] = radius[i];
+    pack[kRj * kPack + l] = radius[j];
+    pack[kMi * kPack + l] = mass[i];
+    pack[kMj * kPack + l] = mass[j];
+    store(pack, kVix, l, velocity[i]);
+    store(pack, kVjx, l, velocity[j]);
+    store(pack, kWix, l, omega[i]);
+    store(pack, kWjx, l, omega[j]);
+    const ContactState& s = state[list_index[c]];
     store(pack, kTx, l, s.tangential_m);
     pack[kAge * kPack + l] = s.age_s;
-    pair_coefficients_[c] = p.material[i] * material_count + p.material[j];
+    pair_coefficients[c] = material[i] * material_count + material[j];
   }
   // The last pack is filled up with copies of the last contact; their results are dropped.
   const std::size_t pack_count = (count_ + kPack - 1) / kPack;
   for (std::size_t c = count_; c < pack_count * kPack; ++c) {
-    for (std::size_t f = 0; f < TouchingPairs::kLaneCount; ++f) lane(packs, c, f) = lane(packs, count_ - 1, f);
+    for (std::size_t f = 0; f < TouchingPairs::kLaneCount; ++f)
+      lane(packs, c, f) = lane(packs, count_ - 1, f);
     pair_coefficients_[c] = pair_coefficients_[count_ - 1];
   }
   const bool damped = models.damping != DampingModel::none;
