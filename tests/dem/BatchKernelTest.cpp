@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <ostream>
 
 #include "DemTestSupport.h"
 #include "dem/TouchingPairs.h"
@@ -18,6 +19,9 @@ struct Combination {
   DampingModel damping;
   bool wait_collision_time;
 };
+
+// gtest prints the parameter of a failed test by this.
+void PrintTo(const Combination& c, std::ostream* os) { *os << c.name; }
 
 ParticleStore run(SimulationSettings s, bool ledger) {
   s.energy_ledger = ledger;
