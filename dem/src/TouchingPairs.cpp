@@ -19,7 +19,6 @@ inline Vec3 pick(bool take_a, const Vec3& a, const Vec3& b) {
 
 constexpr std::size_t kPack = TouchingPairs::kPack;
 constexpr std::size_t kPackDoubles = TouchingPairs::kPackDoubles;
-using Lane = TouchingPairs::Lane;
 using enum TouchingPairs::Lane;
 
 inline double& lane(double* packs, std::size_t c, std::size_t field) {
@@ -43,104 +42,104 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
                        const PairCoefficients* __restrict table, bool wait_collision_time,
                        double dt_s) {
   for (std::size_t pk = 0; pk < pack_count; ++pk) {
-  double* __restrict pack = packs + pk * kPackDoubles;
-  const std::uint32_t* __restrict pack_pairs = pair_index + pk * kPack;
-// ivdep, not omp simd: omp simd keeps the Vec3 temporaries as per-lane arrays in memory, which
-// GCC 12 then fails to vectorize; each lane writes only its own results.
+    double* __restrict pack = packs + pk * kPackDoubles;
+    const std::uint32_t* __restrict pack_pairs = pair_index + pk * kPack;
+    // ivdep, not omp simd: omp simd keeps the Vec3 temporaries as per-lane arrays in memory, which
+    // GCC 12 then fails to vectorize; each lane writes only its own results.
 #pragma GCC ivdep
-  for (std::size_t l = 0; l < kPack; ++l) {
-    const PairCoefficients& cc = table[pack_pairs[l]];
-    const Vec3 d = load(pack, kDx, l);
-    const double ri = pack[kRi * kPack + l];
-    const double rj = pack[kRj * kPack + l];
-    const double mi = pack[kMi * kPack + l];
-    const double mj = pack[kMj * kPack + l];
-    // Geometry, as the pair loop builds ContactGeometry.
-    const double dist = std::sqrt(norm2(d));
-    const double rsum = ri + rj;
-    const Vec3 n = d * (1.0 / dist);
-    const double overlap = rsum - dist;
-    const double r_star = ri * rj / rsum;
-    const double m_star = mi * mj / (mi + mj);
-    const Vec3 lever_i = (ri - 0.5 * overlap) * n;
-    const Vec3 lever_j = (-(rj - 0.5 * overlap)) * n;
-    const Vec3 wi = load(pack, kWix, l);
-    const Vec3 wj = load(pack, kWjx, l);
-    const Vec3 spin_i = cross(wi, lever_i);
-    const Vec3 spin_j = cross(wj, lever_j);
-    const Vec3 relative_velocity =
-        load(pack, kVix, l) + spin_i - load(pack, kVjx, l) - spin_j;
-    const Vec3 rolling_velocity = spin_j - spin_i;
-    const Vec3 relative_omega = wi - wj;
+    for (std::size_t l = 0; l < kPack; ++l) {
+      const PairCoefficients& cc = table[pack_pairs[l]];
+      const Vec3 d = load(pack, kDx, l);
+      const double ri = pack[kRi * kPack + l];
+      const double rj = pack[kRj * kPack + l];
+      const double mi = pack[kMi * kPack + l];
+      const double mj = pack[kMj * kPack + l];
+      // Geometry, as the pair loop builds ContactGeometry.
+      const double dist = std::sqrt(norm2(d));
+      const double rsum = ri + rj;
+      const Vec3 n = d * (1.0 / dist);
+      const double overlap = rsum - dist;
+      const double r_star = ri * rj / rsum;
+      const double m_star = mi * mj / (mi + mj);
+      const Vec3 lever_i = (ri - 0.5 * overlap) * n;
+      const Vec3 lever_j = (-(rj - 0.5 * overlap)) * n;
+      const Vec3 wi = load(pack, kWix, l);
+      const Vec3 wj = load(pack, kWjx, l);
+      const Vec3 spin_i = cross(wi, lever_i);
+      const Vec3 spin_j = cross(wj, lever_j);
+      const Vec3 relative_velocity = load(pack, kVix, l) + spin_i - load(pack, kVjx, l) - spin_j;
+      const Vec3 rolling_velocity = spin_j - spin_i;
+      const Vec3 relative_omega = wi - wj;
 
-    // Normal: Hertz and the restitution dashpot.
-    const double sqrt_rd = std::sqrt(r_star * overlap);
-    const double vn = dot(relative_velocity, n);
-    const double elastic_fn = HertzNormal::elastic_force_n(cc, sqrt_rd, overlap);
-    double fn = elastic_fn;
-    double root_rd_m = 0.0;
-    if constexpr (kDamped) {
-      root_rd_m = std::sqrt(sqrt_rd * m_star);
-      fn += RestitutionDashpot::normal_coefficient(cc, root_rd_m) * vn;
+      // Normal: Hertz and the restitution dashpot.
+      const double sqrt_rd = std::sqrt(r_star * overlap);
+      const double vn = dot(relative_velocity, n);
+      const double elastic_fn = HertzNormal::elastic_force_n(cc, sqrt_rd, overlap);
+      double fn = elastic_fn;
+      double root_rd_m = 0.0;
+      if constexpr (kDamped) {
+        root_rd_m = std::sqrt(sqrt_rd * m_star);
+        fn += RestitutionDashpot::normal_coefficient(cc, root_rd_m) * vn;
+      }
+      const double fn_abs = std::fabs(fn);
+      Vec3 force = -fn * n;
+
+      // Tangential: MindlinTangential::force with rotate_onto_plane, as selects.
+      const Vec3 vt = relative_velocity - vn * n;
+      const double gamma_t =
+          kDamped ? RestitutionDashpot::tangential_coefficient(cc, root_rd_m) : 0.0;
+      Vec3 xi = load(pack, kTx, l);
+      const double len2_old = norm2(xi);
+      const Vec3 projected = xi - dot(xi, n) * n;
+      const double len2_new = norm2(projected);
+      const Vec3 rescaled = projected * std::sqrt(len2_old / len2_new);
+      xi = pick(len2_old <= 0.0, xi, pick(len2_new > 0.0, rescaled, projected));
+      xi += dt_s * vt;
+      const double kt = 8.0 * cc.effective_shear_pa * sqrt_rd;
+      Vec3 ft = -kt * xi - gamma_t * vt;
+      const double ft_mag2 = norm2(ft);
+      const double ft_max = cc.friction * fn_abs;
+      const bool sliding = ft_mag2 > ft_max * ft_max;
+      const Vec3 ft_capped = ft * (ft_max / std::sqrt(ft_mag2));
+      const Vec3 xi_capped = (-1.0 / kt) * (ft_capped + gamma_t * vt);
+      ft = pick(sliding, ft_capped, ft);
+      xi = pick(sliding, xi_capped, xi);
+      force += ft;
+      store(pack, kTx, l, xi);
+
+      // Rolling (RollingResistance.h).
+      Vec3 torque_only_force{};
+      Vec3 couple{};
+      const bool rolling_on = cc.rolling_resistance > 0.0;
+      const double age = pack[kAge * kPack + l];
+      if constexpr (kRolling == RollingModel::constant_torque) {
+        // Gate: age > gate sqrt(m*) / R*^{1/8}, raised to the eighth power.
+        const double a2 = age * age, a4 = a2 * a2;
+        const double g2 = cc.rolling_gate_factor * cc.rolling_gate_factor, g4 = g2 * g2;
+        const double m2 = m_star * m_star;
+        const bool open = !wait_collision_time | !(cc.rolling_gate_factor > 0.0) |
+                          (a4 * a4 * r_star > g4 * g4 * m2 * m2);
+        const double vr2 = norm2(rolling_velocity);
+        const Vec3 f = (cc.rolling_resistance * fn_abs / std::sqrt(vr2)) * rolling_velocity;
+        torque_only_force = pick(rolling_on & open & (vr2 > 1e-30), f, Vec3{});
+      } else if constexpr (kRolling == RollingModel::cdt) {
+        const double w2 = norm2(relative_omega);
+        const Vec3 m =
+            (-cc.rolling_resistance * elastic_fn * r_star / std::sqrt(w2)) * relative_omega;
+        couple = pick(rolling_on & (w2 > 0.0), m - dot(m, n) * n, Vec3{});
+      }
+      pack[kAge * kPack + l] = age + dt_s;
+
+      const Vec3 lever_force = force + torque_only_force;
+      store(pack, kFx, l, force);
+      store(pack, kTix, l, cross(lever_i, lever_force) + couple);
+      store(pack, kTjx, l, cross(lever_j, -lever_force) - couple);
     }
-    const double fn_abs = std::fabs(fn);
-    Vec3 force = -fn * n;
-
-    // Tangential: MindlinTangential::force with rotate_onto_plane, as selects.
-    const Vec3 vt = relative_velocity - vn * n;
-    const double gamma_t = kDamped ? RestitutionDashpot::tangential_coefficient(cc, root_rd_m) : 0.0;
-    Vec3 xi = load(pack, kTx, l);
-    const double len2_old = norm2(xi);
-    const Vec3 projected = xi - dot(xi, n) * n;
-    const double len2_new = norm2(projected);
-    const Vec3 rescaled = projected * std::sqrt(len2_old / len2_new);
-    xi = pick(len2_old <= 0.0, xi, pick(len2_new > 0.0, rescaled, projected));
-    xi += dt_s * vt;
-    const double kt = 8.0 * cc.effective_shear_pa * sqrt_rd;
-    Vec3 ft = -kt * xi - gamma_t * vt;
-    const double ft_mag2 = norm2(ft);
-    const double ft_max = cc.friction * fn_abs;
-    const bool sliding = ft_mag2 > ft_max * ft_max;
-    const Vec3 ft_capped = ft * (ft_max / std::sqrt(ft_mag2));
-    const Vec3 xi_capped = (-1.0 / kt) * (ft_capped + gamma_t * vt);
-    ft = pick(sliding, ft_capped, ft);
-    xi = pick(sliding, xi_capped, xi);
-    force += ft;
-    store(pack, kTx, l, xi);
-
-    // Rolling (RollingResistance.h).
-    Vec3 torque_only_force{};
-    Vec3 couple{};
-    const bool rolling_on = cc.rolling_resistance > 0.0;
-    const double age = pack[kAge * kPack + l];
-    if constexpr (kRolling == RollingModel::constant_torque) {
-      // Gate: age > gate sqrt(m*) / R*^{1/8}, raised to the eighth power.
-      const double a2 = age * age, a4 = a2 * a2;
-      const double g2 = cc.rolling_gate_factor * cc.rolling_gate_factor, g4 = g2 * g2;
-      const double m2 = m_star * m_star;
-      const bool open = !wait_collision_time | !(cc.rolling_gate_factor > 0.0) |
-                        (a4 * a4 * r_star > g4 * g4 * m2 * m2);
-      const double vr2 = norm2(rolling_velocity);
-      const Vec3 f = (cc.rolling_resistance * fn_abs / std::sqrt(vr2)) * rolling_velocity;
-      torque_only_force = pick(rolling_on & open & (vr2 > 1e-30), f, Vec3{});
-    } else if constexpr (kRolling == RollingModel::cdt) {
-      const double w2 = norm2(relative_omega);
-      const Vec3 m =
-          (-cc.rolling_resistance * elastic_fn * r_star / std::sqrt(w2)) * relative_omega;
-      couple = pick(rolling_on & (w2 > 0.0), m - dot(m, n) * n, Vec3{});
-    }
-    pack[kAge * kPack + l] = age + dt_s;
-
-    const Vec3 lever_force = force + torque_only_force;
-    store(pack, kFx, l, force);
-    store(pack, kTix, l, cross(lever_i, lever_force) + couple);
-    store(pack, kTjx, l, cross(lever_j, -lever_force) - couple);
-  }
   }
 }
 
-using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*,
-                          bool, double);
+using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*, bool,
+                          double);
 
 template <RollingModel kRolling>
 BatchLaw batch_law_for(bool damped) {
@@ -246,9 +245,9 @@ void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable&
     g.rolling_velocity = spin_j - spin_i;
     g.relative_omega = p.omega[i] - p.omega[j];
     g.cdt_spin = g.relative_omega;
-    const ContactOutput out = evaluate_contact(
-        g, materials.particle_pair(p.material[i], p.material[j]), models, states[list_index_[c]],
-        dt_s, ledger);
+    const ContactOutput out =
+        evaluate_contact(g, materials.particle_pair(p.material[i], p.material[j]), models,
+                         states[list_index_[c]], dt_s, ledger);
     const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
     double* pack = packs_.data() + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;

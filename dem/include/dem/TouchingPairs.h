@@ -34,8 +34,8 @@ class alignas(64) TouchingPairs {
                       std::vector<std::uint8_t>& active);
   // Pass 2: the contact law for every collected pair.
   void evaluate(const ParticleStore& p, const MaterialTable& materials,
-                const ContactModelSettings& models, std::vector<ContactState>& states,
-                double dt_s, bool ledger);
+                const ContactModelSettings& models, std::vector<ContactState>& states, double dt_s,
+                bool ledger);
   // True when `evaluate` takes the batch kernel for these settings.
   static bool batch_kernel_covers(const ContactModelSettings& models, bool ledger);
 
@@ -50,6 +50,7 @@ class alignas(64) TouchingPairs {
   // Contacts go in packs of kPack: within a pack, one run of kPack doubles per scalar, so that
   // each scalar of a pack is one SIMD register and a pack is one stretch of memory.
   static constexpr std::size_t kPack = 8;
+  // clang-format off
   enum Lane : std::size_t {
     kDx, kDy, kDz,  // position of j minus position of i
     kRi, kRj, kMi, kMj,
@@ -61,6 +62,8 @@ class alignas(64) TouchingPairs {
     kTjx, kTjy, kTjz,     // torque on j
     kLaneCount
   };
+  // clang-format on
+
   static constexpr std::size_t kPackDoubles = kLaneCount * kPack;
   static Vec3 load(const double* pack, std::size_t field, std::size_t l) {
     return {pack[field * kPack + l], pack[(field + 1) * kPack + l], pack[(field + 2) * kPack + l]};
