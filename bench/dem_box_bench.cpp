@@ -82,20 +82,24 @@ int main(int argc, char** argv) {
   box.max_m = {side, side, 4 * fill_height};
   box.open_faces[5] = true;
   s.walls = {box};
-  RandomFillSettings f;
-  f.region.min_m = {0, 0, 0};
-  f.region.max_m = {side, side, fill_height};
-  f.min_radius_m = r;
-  f.max_radius_m = r;
-  f.target_count = n;
-  f.min_gap_m = 0.05 * d;
-  f.seed = 12345;
-  auto fill = random_fill(f);
-  if (!fill) {
-    std::fprintf(stderr, "fill: %s\n", fill.error().c_str());
-    return 1;
+  // A bed read from its checkpoint brings its own particles: no fill to throw away.
+  const bool bed_exists = !bed_checkpoint.empty() && std::filesystem::exists(bed_checkpoint);
+  if (!bed_exists) {
+    RandomFillSettings f;
+    f.region.min_m = {0, 0, 0};
+    f.region.max_m = {side, side, fill_height};
+    f.min_radius_m = r;
+    f.max_radius_m = r;
+    f.target_count = n;
+    f.min_gap_m = 0.05 * d;
+    f.seed = 12345;
+    auto fill = random_fill(f);
+    if (!fill) {
+      std::fprintf(stderr, "fill: %s\n", fill.error().c_str());
+      return 1;
+    }
+    s.particles = fill.value();
   }
-  s.particles = fill.value();
   s.time_step_s = 5e-5;
   s.skin_m = skin_m;
   s.threads = omp_get_max_threads();
@@ -105,9 +109,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   Simulation sim = std::move(created).value();
-  if (!bed_checkpoint.empty() && std::filesystem::exists(bed_checkpoint)) {
+  if (bed_exists) {
     if (auto error = read_checkpoint(bed_checkpoint, sim)) {
       std::fprintf(stderr, "bed: %s\n", error->c_str());
+      return 1;
+    }
+    if (sim.particles().size() != n) {
+      std::fprintf(stderr, "bed: '%s' holds %zu particles, not N = %zu\n", bed_checkpoint.c_str(),
+                   sim.particles().size(), n);
       return 1;
     }
     std::printf("# box side %.3f m, settled bed read from %s\n", side, bed_checkpoint.c_str());

@@ -127,6 +127,7 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   auto& query = mesh_scratch_[tid].triangles_in_reach;
   auto& candidates = mesh_scratch_[tid].candidates;
   auto& contributions = mesh_scratch_[tid].contributions;
+  const std::size_t normal_stride = thread_stride<Vec3>(meshes_.size());  // as compute_forces
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
     if (!may_touch_mesh(m, x, r)) continue;
     const MeshWallSettings& ms = settings_.meshes[m];
@@ -196,8 +197,8 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       mesh_force_torque[m] -= force_torque;
       // On the mesh, the normal part is +F_n n (the force on i is -F_n n + F_t).
       const Vec3 normal_on_mesh = out.normal_force_n * normal;
-      thread_mesh_normal_force_[tid * mesh_vec_stride_ + m] += normal_on_mesh;
-      thread_mesh_normal_torque_[tid * mesh_vec_stride_ + m] +=
+      thread_mesh_normal_force_[tid * normal_stride + m] += normal_on_mesh;
+      thread_mesh_normal_torque_[tid * normal_stride + m] +=
           cross(contact - mesh_reference_[m], normal_on_mesh);
       ++mesh_count[m];
       // Force maps live on the surface: a moving mesh's triangle forces in its rest frame.
@@ -277,7 +278,6 @@ void Simulation::compute_forces(double history_dt_s) {
   thread_mesh_force_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
   thread_mesh_normal_force_.assign(std::size_t(t_count) * mesh_vec_stride, {});
   thread_mesh_normal_torque_.assign(std::size_t(t_count) * mesh_vec_stride, {});
-  mesh_vec_stride_ = mesh_vec_stride;
   thread_wall_force_.assign(std::size_t(t_count) * wall_vec_stride, {});
   thread_wall_torque_.assign(std::size_t(t_count) * wall_vec_stride, {});
   thread_wall_count_.assign(std::size_t(t_count) * wall_count_stride, 0);

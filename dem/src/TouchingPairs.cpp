@@ -215,7 +215,8 @@ bool TouchingPairs::batch_kernel_covers(const ContactModelSettings& models, bool
 void TouchingPairs::evaluate(const ParticleStore& p, const MaterialTable& materials,
                              const ContactModelSettings& models, std::vector<ContactState>& states,
                              double dt_s, bool ledger) {
-  if (count_ > 0 && batch_kernel_covers(models, ledger))
+  if (count_ == 0) return;  // the batch kernel pads its last pack with the last contact
+  if (batch_kernel_covers(models, ledger))
     evaluate_batch(p, materials, models, states, dt_s);
   else
     evaluate_scalar(p, materials, models, states, dt_s, ledger);

@@ -239,7 +239,6 @@ class Simulation {
   std::vector<Vec3> thread_mesh_force_torque_;
   std::vector<Vec3> thread_mesh_normal_force_;
   std::vector<Vec3> thread_mesh_normal_torque_;
-  std::size_t mesh_vec_stride_ = 0;
   std::size_t mesh_contacts_ = 0;
   std::size_t mesh_slot_overflows_ = 0;
   // Per-step wall kinematics (rest-to-world rotation, angular velocity vector).

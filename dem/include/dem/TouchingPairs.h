@@ -39,7 +39,6 @@ class alignas(64) TouchingPairs {
   // True when `evaluate` takes the batch kernel for these settings.
   static bool batch_kernel_covers(const ContactModelSettings& models, bool ledger);
 
-  std::size_t count() const { return count_; }
   // Per row of the block: the end of its touching pairs.
   std::uint32_t row_end(std::uint32_t row_in_block) const { return row_end_[row_in_block]; }
   std::uint32_t second(std::size_t c) const { return second_[c]; }
