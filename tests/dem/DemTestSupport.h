@@ -41,6 +41,18 @@ inline WallSettings floor_plane(double z = 0.0) {
   return w;
 }
 
+// A capped cylinder named "drum" along +y from `axis_start` (caps on; no rotation).
+inline WallSettings y_axis_drum(Vec3 axis_start, double radius_m, double length_m) {
+  WallSettings w;
+  w.name = "drum";
+  w.shape = WallShape::cylinder;
+  w.axis_start_m = axis_start;
+  w.axis_direction = {0, 1, 0};
+  w.radius_m = radius_m;
+  w.length_m = length_m;
+  return w;
+}
+
 inline ParticleSpec sphere(Vec3 x, double r, Vec3 v = {}, Vec3 w = {}) {
   ParticleSpec s;
   s.position_m = x;
@@ -111,13 +123,7 @@ namespace plowshare::dem::test {
 inline SimulationSettings turning_drum_bed(std::size_t spheres, std::size_t clumps) {
   SimulationSettings s;
   s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};
-  WallSettings drum;
-  drum.name = "drum";
-  drum.shape = WallShape::cylinder;
-  drum.axis_start_m = {0, 0, 0};
-  drum.axis_direction = {0, 1, 0};
-  drum.radius_m = 0.01;
-  drum.length_m = 0.01;
+  WallSettings drum = y_axis_drum({0, 0, 0}, 0.01, 0.01);
   drum.rotation = RotationProfile{{0, 0, 0}, {0, 1, 0}, 0.01, 20.0, 0.0};
   s.walls = {drum};
   RandomFillSettings f;

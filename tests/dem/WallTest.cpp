@@ -31,14 +31,7 @@ TEST(Walls, CylinderWithCapsKeepsParticlesInside) {
   SimulationSettings s;
   s.materials = {test_material(0.8, 0.3, 0.0)};
   s.gravity_m_s2 = {0, 0, -9.81};
-  WallSettings c;
-  c.name = "drum";
-  c.shape = WallShape::cylinder;
-  c.axis_start_m = {0, 0, 0};
-  c.axis_direction = {0, 1, 0};
-  c.radius_m = 0.01;
-  c.length_m = 0.02;
-  s.walls = {c};
+  s.walls = {test::y_axis_drum({0, 0, 0}, 0.01, 0.02)};
   s.particles = {sphere({0, 0.01, 0}, 1e-3, {0.3, 1.0, 0.2}), sphere({0.003, 0.005, 0}, 1e-3, {0, -1.0, 0})};
   s.time_step_s = 2e-6;
   Simulation sim = test::make_simulation(s);
@@ -58,13 +51,7 @@ TEST(Walls, CylinderWithCapsKeepsParticlesInside) {
 TEST(Walls, RotatingDrumDragsARestingSphereAlong) {
   SimulationSettings s;
   s.materials = {test_material(0.5, 0.8, 0.0, 1e8)};
-  WallSettings c;
-  c.name = "drum";
-  c.shape = WallShape::cylinder;
-  c.axis_start_m = {0, -0.01, 0};
-  c.axis_direction = {0, 1, 0};
-  c.radius_m = 0.05;
-  c.length_m = 0.02;
+  WallSettings c = test::y_axis_drum({0, -0.01, 0}, 0.05, 0.02);
   c.cap_start = c.cap_end = false;
   c.rotation = RotationProfile{{0, 0, 0}, {0, 1, 0}, 0.05, 2.0, 0.0};
   s.walls = {c};
