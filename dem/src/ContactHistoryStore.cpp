@@ -20,8 +20,8 @@ std::vector<KeyedContact> ContactHistoryStore::export_keyed(const NeighborList& 
   if (states_.size() != partner.size()) return out;
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
     for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
-      const ContactState& s = states_[k];
-      if (s.age_s <= 0.0) continue;
+      if (states_[k].age_s <= 0.0) continue;
+      const ContactState s = state(k);
       const std::uint32_t a = p.id[i];
       const std::uint32_t b = p.id[partner[k]];
       if (a < b)
@@ -39,7 +39,11 @@ void ContactHistoryStore::import_keyed(const std::vector<KeyedContact>& keyed,
                                        std::uint32_t id_count) {
   const auto& rows = list.row_start();
   const auto& partner = list.partner();
-  states_.assign(partner.size(), ContactState{});
+  states_.assign(partner.size(), PairHistory{});
+  if (keep_rolling_)
+    rolling_.assign(partner.size(), Vec3{});
+  else
+    rolling_.clear();
   active_.assign(partner.size(), 0);
   if (keyed.empty()) return;
   key_start_.assign(std::size_t(id_count) + 1, 0);
@@ -53,7 +57,7 @@ void ContactHistoryStore::import_keyed(const std::vector<KeyedContact>& keyed,
       const std::uint32_t high = std::max(a, b);
       for (std::uint32_t q = key_start_[low]; q < key_start_[low + 1]; ++q) {
         if (keyed[q].high_id != high) continue;
-        states_[k] = a == low ? keyed[q].state : flipped(keyed[q].state);
+        set_state(k, a == low ? keyed[q].state : flipped(keyed[q].state));
         active_[k] = 1;
         break;
       }

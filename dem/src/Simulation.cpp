@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <sstream>
 
@@ -304,24 +305,15 @@ void Simulation::rebuild() {
                                                 std::size_t(threads_)));
   neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
   index_particles();
+  history_.keep_rolling(settings_.models.rolling == RollingModel::epsd);
   history_.import_keyed(keyed, neighbors_, particles_, next_id_);
   reference_position_ = particles_.position;
   find_face_candidates();
 
-  // Partition by work (pairs plus a per-particle share) so threads finish together.
-  const std::size_t n = particles_.size();
+  partition_threads();
   const auto& rows = neighbors_.row_start();
   const auto& partner = neighbors_.partner();
   const int t_count = active_threads_;
-  range_begin_.assign(std::size_t(t_count) + 1, std::uint32_t(n));
-  range_begin_[0] = 0;
-  const double total = double(neighbors_.pair_count()) + 4.0 * double(n);
-  std::size_t i = 0;
-  for (int t = 1; t < t_count; ++t) {
-    const double target = total * t / t_count;
-    while (i < n && double(rows[i]) + 4.0 * double(i) < target) ++i;
-    range_begin_[t] = std::uint32_t(i);
-  }
   spill_begin_.assign(std::size_t(t_count) + 1, 0);
   spill_end_particle_.assign(std::size_t(t_count), 0);
   for (int t = 0; t < t_count; ++t) {
@@ -336,6 +328,54 @@ void Simulation::rebuild() {
   spill_torque_.assign(spill_begin_[t_count], {});
   rebuild_requested_ = false;
   ++rebuilds_;
+}
+
+// Threads take consecutive particle ranges of about equal estimated work, so that they reach
+// the barrier together. The estimate counts what a force evaluation does per particle: its list
+// pairs (the distance test), the pairs touching now (the contact law, the most of it) and the
+// fixed faces within reach (a wall contact takes the scalar kernel and a slot lookup). The
+// weights are per-item costs measured in a profile of the settled box bench (one thread,
+// 20k spheres): about 4 ns a list pair, 27 ns a touching pair, 140 ns a face candidate and
+// 10 ns a particle. Cells sorted bottom-up put the floor's contacts and the bed's denser lower
+// layers in the first range, which an even split of pairs left to one thread. The estimate
+// depends only on the state at the rebuild, so runs and restarts stay reproducible.
+void Simulation::partition_threads() {
+  constexpr double kParticleCost = 10.0;
+  constexpr double kListPairCost = 4.0;
+  constexpr double kTouchingPairCost = 27.0;
+  constexpr double kFaceCandidateCost = 140.0;
+  const std::size_t n = particles_.size();
+  const auto& rows = neighbors_.row_start();
+  const auto& partner = neighbors_.partner();
+  const ParticleStore& p = particles_;
+  const int t_count = active_threads_;
+  range_begin_.assign(std::size_t(t_count) + 1, std::uint32_t(n));
+  range_begin_[0] = 0;
+  if (t_count == 1) return;
+  work_before_.resize(n + 1);
+  work_before_[0] = 0.0;
+  const long long nn = (long long)n;
+#pragma omp parallel for schedule(static) num_threads(t_count)
+  for (long long ii = 0; ii < nn; ++ii) {
+    const std::size_t i = std::size_t(ii);
+    std::size_t touching = 0;
+    for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double rsum = p.radius[i] + p.radius[j];
+      touching += norm2(p.position[j] - p.position[i]) < rsum * rsum ? 1 : 0;
+    }
+    const std::uint32_t faces = check_all_faces_ ? std::uint32_t(faces_.size())
+                                                 : std::popcount(face_candidates_[i] | moving_face_bits_);
+    work_before_[i + 1] = kParticleCost + kListPairCost * double(rows[i + 1] - rows[i]) +
+                          kTouchingPairCost * double(touching) + kFaceCandidateCost * double(faces);
+  }
+  for (std::size_t i = 0; i < n; ++i) work_before_[i + 1] += work_before_[i];
+  std::size_t i = 0;
+  for (int t = 1; t < t_count; ++t) {
+    const double target = work_before_[n] * t / t_count;
+    while (i < n && work_before_[i] < target) ++i;
+    range_begin_[t] = std::uint32_t(i);
+  }
 }
 
 void Simulation::find_face_candidates() {
@@ -458,7 +498,7 @@ void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count
 std::size_t Simulation::memory_bytes() const {
   return particles_.memory_bytes() + bodies_.memory_bytes() + index_of_id_.capacity() * 4 +
          neighbors_.memory_bytes() +
-         history_.states().capacity() * (sizeof(ContactState) + 1) +
+         history_.memory_bytes() +
          reference_position_.capacity() * sizeof(Vec3) + order_.capacity() * 4 +
          (spill_force_.capacity() + spill_torque_.capacity()) * sizeof(Vec3);
 }

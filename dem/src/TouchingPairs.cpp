@@ -148,7 +148,7 @@ BatchLaw batch_law_for(bool damped) {
 
 }  // namespace
 
-void TouchingPairs::reserve(std::size_t pairs, std::size_t rows) {
+void TouchingPairs::reserve(std::size_t pairs) {
   if (capacity_ < pairs) {
     // Rounded up so that small changes in the contact count do not reallocate.
     capacity_ = (pairs + 255) / 256 * 256;
@@ -159,27 +159,25 @@ void TouchingPairs::reserve(std::size_t pairs, std::size_t rows) {
     pair_coefficients_.resize(capacity_ + kPack);
     packs_.resize((capacity_ / kPack + 1) * kPackDoubles);
   }
-  if (row_end_.size() < rows) row_end_.resize(rows);
 }
 
 std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
                                    const std::vector<std::uint32_t>& partner,
                                    std::uint32_t row_begin, std::uint32_t row_stop,
-                                   std::vector<ContactState>& states,
-                                   std::vector<std::uint8_t>& active) {
-  reserve(rows[row_stop] - rows[row_begin], row_stop - row_begin);
+                                   ContactHistoryStore& history) {
+  reserve(rows[row_stop] - rows[row_begin]);
   // Raw pointers in locals: the byte stores to `active` may alias anything in memory, and the
   // vectors' own pointers would otherwise be reloaded after each of them.
   const Vec3* __restrict position = p.position.data();
   const double* __restrict radius = p.radius.data();
   const std::uint32_t* __restrict row = rows.data();
   const std::uint32_t* __restrict partner_of = partner.data();
-  ContactState* __restrict state = states.data();
-  std::uint8_t* __restrict live = active.data();
+  PairHistory* __restrict state = history.states().data();
+  Vec3* __restrict rolling = history.rolling().empty() ? nullptr : history.rolling().data();
+  std::uint8_t* __restrict live = history.active().data();
   std::uint32_t* __restrict list_index = list_index_.data();
   std::uint32_t* __restrict first = first_.data();
   std::uint32_t* __restrict second = second_.data();
-  std::uint32_t* __restrict row_end = row_end_.data();
   std::size_t n = 0;
   for (std::uint32_t i = row_begin; i < row_stop; ++i) {
     const Vec3 xi = position[i];
@@ -194,12 +192,14 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
       second[n] = j;
       n += touching ? 1 : 0;
       // Rarely true, and one branch: the outcome of the distance test alone is a coin toss.
-      if (live[k] & !touching) state[k] = {};
+      if (live[k] & !touching) {
+        state[k] = {};
+        if (rolling) rolling[k] = {};
+      }
       live[k] = touching ? 1 : 0;
       // The history array is larger than the caches: have its line on the way for pass 2.
       __builtin_prefetch(&state[k], 1);
     }
-    row_end[i - row_begin] = std::uint32_t(n);
   }
   count_ = n;
   return n;
@@ -213,18 +213,18 @@ bool TouchingPairs::batch_kernel_covers(const ContactModelSettings& models, bool
 }
 
 void TouchingPairs::evaluate(const ParticleStore& p, const MaterialTable& materials,
-                             const ContactModelSettings& models, std::vector<ContactState>& states,
+                             const ContactModelSettings& models, ContactHistoryStore& history,
                              double dt_s, bool ledger) {
   if (count_ == 0) return;  // the batch kernel pads its last pack with the last contact
   if (batch_kernel_covers(models, ledger))
-    evaluate_batch(p, materials, models, states, dt_s);
+    evaluate_batch(p, materials, models, history, dt_s);
   else
-    evaluate_scalar(p, materials, models, states, dt_s, ledger);
+    evaluate_scalar(p, materials, models, history, dt_s, ledger);
 }
 
 void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable& materials,
                                     const ContactModelSettings& models,
-                                    std::vector<ContactState>& states, double dt_s, bool ledger) {
+                                    ContactHistoryStore& history, double dt_s, bool ledger) {
   for (std::size_t c = 0; c < count_; ++c) {
     const std::uint32_t i = first_[c];
     const std::uint32_t j = second_[c];
@@ -246,9 +246,10 @@ void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable&
     g.rolling_velocity = spin_j - spin_i;
     g.relative_omega = p.omega[i] - p.omega[j];
     g.cdt_spin = g.relative_omega;
-    const ContactOutput out =
-        evaluate_contact(g, materials.particle_pair(p.material[i], p.material[j]), models,
-                         states[list_index_[c]], dt_s, ledger);
+    ContactState state = history.state(list_index_[c]);
+    const ContactOutput out = evaluate_contact(
+        g, materials.particle_pair(p.material[i], p.material[j]), models, state, dt_s, ledger);
+    history.set_state(list_index_[c], state);
     const Vec3 lever_force = out.force_on_i + out.torque_only_force_on_i;
     double* pack = packs_.data() + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;
@@ -260,8 +261,8 @@ void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable&
 }
 
 void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
-                                   const ContactModelSettings& models,
-                                   std::vector<ContactState>& states, double dt_s) {
+                                   const ContactModelSettings& models, ContactHistoryStore& history,
+                                   double dt_s) {
   double* __restrict packs = packs_.data();
   const unsigned material_count = materials.size();
   const Vec3* __restrict position = p.position.data();
@@ -270,7 +271,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const double* __restrict radius = p.radius.data();
   const double* __restrict mass = p.mass.data();
   const std::uint32_t* __restrict material = p.material.data();
-  const ContactState* __restrict state = states.data();
+  PairHistory* __restrict state = history.states().data();
   const std::uint32_t* __restrict first = first_.data();
   const std::uint32_t* __restrict second = second_.data();
   const std::uint32_t* __restrict list_index = list_index_.data();
@@ -290,7 +291,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     store(pack, kVjx, l, velocity[j]);
     store(pack, kWix, l, omega[i]);
     store(pack, kWjx, l, omega[j]);
-    const ContactState& s = state[list_index[c]];
+    const PairHistory& s = state[list_index[c]];
     store(pack, kTx, l, s.tangential_m);
     pack[kAge * kPack + l] = s.age_s;
     pair_coefficients[c] = material[i] * material_count + material[j];
@@ -313,7 +314,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   for (std::size_t c = 0; c < count_; ++c) {
     const double* pack = packs + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;
-    ContactState& s = states[list_index_[c]];
+    PairHistory& s = state[list_index_[c]];
     s.tangential_m = load(pack, kTx, l);
     s.age_s = pack[kAge * kPack + l];
   }

@@ -29,6 +29,15 @@ struct ContactState {
   double age_s = 0.0;    // how long the contact has lasted
 };
 
+// What a sphere pair's history holds in the pair store, one half cache line per neighbour-list
+// pair: the state but the epsd rolling spring, which ContactHistoryStore keeps apart, and only
+// while that model runs. Every step reads and writes the history of each touching pair; at
+// 4-5 list pairs per sphere it is the largest array a step streams through.
+struct alignas(32) PairHistory {
+  Vec3 tangential_m;
+  double age_s = 0.0;
+};
+
 // Power the contact takes out of the relative motion of i and j, split by where it goes; filled
 // only when the energy ledger is on. The elastic normal part is left out: it is held in the Hertz
 // potential (EnergyReport::elastic_j). The tangential part includes what the tangential spring

@@ -181,6 +181,7 @@ class Simulation {
   std::uint32_t moving_face_bits_ = 0;
   bool check_all_faces_ = false;
   void find_face_candidates();
+  void prefetch_wall_slots(std::uint32_t row_begin, std::uint32_t row_stop) const;
   std::vector<bool> wall_enabled_;
   std::vector<WallLoad> wall_loads_;
   std::vector<MeshWallGeometry> meshes_;
@@ -251,6 +252,8 @@ class Simulation {
   std::vector<std::uint32_t> order_;
   // Thread partition of particles and spill buffers for partners beyond a thread's range.
   std::vector<std::uint32_t> range_begin_;  // threads + 1 entries
+  std::vector<double> work_before_;          // estimated work of the particles before i
+  void partition_threads();
   std::vector<std::uint32_t> spill_begin_;  // offsets into spill_force_, threads + 1 entries
   std::vector<std::uint32_t> spill_end_particle_;
   std::vector<Vec3> spill_force_;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "dem/ContactGeometry.h"
+#include "dem/ContactHistoryStore.h"
 #include "dem/ContactModelSettings.h"
 #include "dem/MaterialTable.h"
 #include "dem/ParticleStore.h"
@@ -30,17 +31,16 @@ class alignas(64) TouchingPairs {
   // and marked active; pairs that are apart lose their history. Returns the touching count.
   std::size_t collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
                       const std::vector<std::uint32_t>& partner, std::uint32_t row_begin,
-                      std::uint32_t row_stop, std::vector<ContactState>& states,
-                      std::vector<std::uint8_t>& active);
+                      std::uint32_t row_stop, ContactHistoryStore& history);
   // Pass 2: the contact law for every collected pair.
   void evaluate(const ParticleStore& p, const MaterialTable& materials,
-                const ContactModelSettings& models, std::vector<ContactState>& states, double dt_s,
+                const ContactModelSettings& models, ContactHistoryStore& history, double dt_s,
                 bool ledger);
   // True when `evaluate` takes the batch kernel for these settings.
   static bool batch_kernel_covers(const ContactModelSettings& models, bool ledger);
 
-  // Per row of the block: the end of its touching pairs.
-  std::uint32_t row_end(std::uint32_t row_in_block) const { return row_end_[row_in_block]; }
+  // The touching pairs are in list order: those of row i are the run with first(c) == i.
+  std::uint32_t first(std::size_t c) const { return first_[c]; }
   std::uint32_t second(std::size_t c) const { return second_[c]; }
   Vec3 force_on_first(std::size_t c) const { return load(pack_of(c), kFx, c % kPack); }
   Vec3 torque_on_first(std::size_t c) const { return load(pack_of(c), kTix, c % kPack); }
@@ -71,19 +71,18 @@ class alignas(64) TouchingPairs {
 
  private:
   const double* pack_of(std::size_t c) const { return packs_.data() + (c / kPack) * kPackDoubles; }
-  void reserve(std::size_t pairs, std::size_t rows);
+  void reserve(std::size_t pairs);
   void evaluate_scalar(const ParticleStore& p, const MaterialTable& materials,
-                       const ContactModelSettings& models, std::vector<ContactState>& states,
+                       const ContactModelSettings& models, ContactHistoryStore& history,
                        double dt_s, bool ledger);
   void evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
-                      const ContactModelSettings& models, std::vector<ContactState>& states,
+                      const ContactModelSettings& models, ContactHistoryStore& history,
                       double dt_s);
 
   std::vector<std::uint32_t> list_index_;  // k of the pair in the neighbour list
   std::vector<std::uint32_t> first_;       // i
   std::vector<std::uint32_t> second_;      // j
-  std::vector<std::uint32_t> row_end_;
-  std::vector<ContactPower> absorbed_;  // filled only with the energy ledger
+  std::vector<ContactPower> absorbed_;     // filled only with the energy ledger
   // Packs of contacts (TouchingPairs.cpp): the batch kernel's inputs and both kernels' results.
   std::vector<double> packs_;
   std::vector<std::uint32_t> pair_coefficients_;
