@@ -36,7 +36,7 @@ inline void store(double* pack, std::size_t field, std::size_t l, const Vec3& v)
 // that the loop runs as SIMD code. Each line does what the scalar slot function does, in the
 // same order, so that the results are the same bits (the engine is built without contraction
 // into fused multiply-adds); RollingModel and damping are template arguments, as each run has one.
-template <RollingModel kRolling, bool kDamped>
+template <RollingModel kRolling, bool kDamped, bool kOneMaterial>
 void batch_contact_law(double* __restrict packs, std::size_t pack_count,
                        const std::uint32_t* __restrict pair_index,
                        const PairCoefficients* __restrict table, bool wait_collision_time,
@@ -48,7 +48,8 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
     // GCC 12 then fails to vectorize; each lane writes only its own results.
 #pragma GCC ivdep
     for (std::size_t l = 0; l < kPack; ++l) {
-      const PairCoefficients& cc = table[pack_pairs[l]];
+      // One particle material: one set of coefficients, loaded once rather than per lane.
+      const PairCoefficients& cc = kOneMaterial ? table[0] : table[pack_pairs[l]];
       const Vec3 d = load(pack, kDx, l);
       const double ri = pack[kRi * kPack + l];
       const double rj = pack[kRj * kPack + l];
@@ -141,9 +142,16 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
 using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*, bool,
                           double);
 
-template <RollingModel kRolling>
+template <RollingModel kRolling, bool kOneMaterial>
 BatchLaw batch_law_for(bool damped) {
-  return damped ? &batch_contact_law<kRolling, true> : &batch_contact_law<kRolling, false>;
+  return damped ? &batch_contact_law<kRolling, true, kOneMaterial>
+                : &batch_contact_law<kRolling, false, kOneMaterial>;
+}
+
+template <RollingModel kRolling>
+BatchLaw batch_law_for(bool damped, bool one_material) {
+  return one_material ? batch_law_for<kRolling, true>(damped)
+                      : batch_law_for<kRolling, false>(damped);
 }
 
 }  // namespace
@@ -304,11 +312,12 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     pair_coefficients_[c] = pair_coefficients_[count_ - 1];
   }
   const bool damped = models.damping != DampingModel::none;
-  BatchLaw law = batch_law_for<RollingModel::none>(damped);
+  const bool one_material = material_count == 1;
+  BatchLaw law = batch_law_for<RollingModel::none>(damped, one_material);
   if (models.rolling == RollingModel::constant_torque)
-    law = batch_law_for<RollingModel::constant_torque>(damped);
+    law = batch_law_for<RollingModel::constant_torque>(damped, one_material);
   else if (models.rolling == RollingModel::cdt)
-    law = batch_law_for<RollingModel::cdt>(damped);
+    law = batch_law_for<RollingModel::cdt>(damped, one_material);
   law(packs, pack_count, pair_coefficients_.data(), materials.particle_pair_table(),
       models.constant_torque.wait_collision_time, dt_s);
   for (std::size_t c = 0; c < count_; ++c) {

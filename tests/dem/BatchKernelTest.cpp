@@ -1,7 +1,7 @@
 // The batch contact kernel (TouchingPairs.cpp, SIMD over packs of contacts) against the scalar
 // kernel (ContactKernel.h) that runs with the energy ledger on: a run must give the same bits
-// either way, for every model combination the batch kernel covers, with two materials and
-// several radii, on two threads.
+// either way, for every model combination the batch kernel covers, with two materials (and with
+// one, which takes the kernel's one-material path) and several radii, on two threads.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -18,6 +18,7 @@ struct Combination {
   RollingModel rolling;
   DampingModel damping;
   bool wait_collision_time;
+  bool two_materials = true;
 };
 
 // gtest prints the parameter of a failed test by this.
@@ -48,8 +49,10 @@ TEST_P(BatchKernel, GivesTheScalarKernelsBits) {
   s.models.damping = c.damping;
   s.models.constant_torque.wait_collision_time = c.wait_collision_time;
   // A second material on every third sphere: the kernel reads its pair's coefficients.
-  s.materials.push_back(test::test_material(0.3, 0.8, 0.4, 3e7));
-  for (std::size_t k = 0; k < s.particles.size(); k += 3) s.particles[k].material = 1;
+  if (c.two_materials) {
+    s.materials.push_back(test::test_material(0.3, 0.8, 0.4, 3e7));
+    for (std::size_t k = 0; k < s.particles.size(); k += 3) s.particles[k].material = 1;
+  }
   ASSERT_TRUE(TouchingPairs::batch_kernel_covers(s.models, false));
   ASSERT_FALSE(TouchingPairs::batch_kernel_covers(s.models, true));
 
@@ -73,7 +76,9 @@ INSTANTIATE_TEST_SUITE_P(
                     DampingModel::restitution_exact, false},
         Combination{"Cdt", RollingModel::cdt, DampingModel::restitution_paper, true},
         Combination{"NoRolling", RollingModel::none, DampingModel::restitution_paper, true},
-        Combination{"Undamped", RollingModel::constant_torque, DampingModel::none, true}),
+        Combination{"Undamped", RollingModel::constant_torque, DampingModel::none, true},
+        Combination{"OneMaterial", RollingModel::constant_torque, DampingModel::restitution_paper,
+                    true, false}),
     [](const ::testing::TestParamInfo<Combination>& info) { return std::string(info.param.name); });
 
 }  // namespace
