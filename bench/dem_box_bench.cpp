@@ -3,14 +3,17 @@
 // five walls, then a fixed number of steps at dt = 1e-5 s is timed for each thread count.
 //
 //   dem_box_bench [N=20000] [timed_steps=5000] [threads=1,2] [settle_s=0.4] [skin_m=0.001]
-//                 [bed_checkpoint] [final_checkpoint]
+//                 [bed_checkpoint] [final_checkpoint] [rolling=constant_torque]
+//
+// rolling names the rolling-resistance model of the timed steps and of the settling:
+// constant_torque (the paper's engine, our default) or cdt (the LIGGGHTS deck's
+// `rolling_friction cdt`: the same physics as the peer run); "-" skips an optional file.
 //
 // With bed_checkpoint the settled bed is read from that file when it exists (and written to it
 // when not), so that two builds can be timed alternately from one bed without settling again;
 // final_checkpoint receives the state after the timed steps, so that two builds can be compared
 // bit for bit (cmp of the two files).
 #include <omp.h>
-
 #include <time.h>
 
 #include <chrono>
@@ -62,8 +65,17 @@ int main(int argc, char** argv) {
   const std::vector<int> thread_counts = parse_threads(argc > 3 ? argv[3] : "1,2");
   const double settle_s = argc > 4 ? std::atof(argv[4]) : 0.4;
   const double skin_m = argc > 5 ? std::atof(argv[5]) : 0.001;
-  const std::string bed_checkpoint = argc > 6 ? argv[6] : "";
-  const std::string final_checkpoint = argc > 7 ? argv[7] : "";
+  const auto optional_path = [&](int k) {
+    return argc > k && std::string(argv[k]) != "-" ? std::string(argv[k]) : std::string();
+  };
+  const std::string bed_checkpoint = optional_path(6);
+  const std::string final_checkpoint = optional_path(7);
+  const std::string rolling = argc > 8 ? argv[8] : "constant_torque";
+  if (rolling != "constant_torque" && rolling != "cdt") {
+    std::fprintf(stderr, "rolling: '%s' is not a model of this bench (constant_torque or cdt)\n",
+                 rolling.c_str());
+    return 1;
+  }
 
   const double r = 0.002;
   const double d = 2 * r;
@@ -100,6 +112,7 @@ int main(int argc, char** argv) {
     }
     s.particles = fill.value();
   }
+  s.models.rolling = rolling == "cdt" ? RollingModel::cdt : RollingModel::constant_torque;
   s.time_step_s = 5e-5;
   s.skin_m = skin_m;
   s.threads = omp_get_max_threads();
@@ -119,14 +132,16 @@ int main(int argc, char** argv) {
                    sim.particles().size(), n);
       return 1;
     }
-    std::printf("# box side %.3f m, settled bed read from %s\n", side, bed_checkpoint.c_str());
+    std::printf("# box side %.3f m, rolling %s, settled bed read from %s\n", side, rolling.c_str(),
+                bed_checkpoint.c_str());
   } else {
     const auto t0 = std::chrono::steady_clock::now();
     sim.run_steps(std::uint64_t(std::llround(settle_s / 5e-5)));
     const double settle_wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("# box side %.3f m, settled %.2f s of physics in %.1f s wall (%d threads)\n",
-                side, settle_s, settle_wall, sim.threads());
+    std::printf(
+        "# box side %.3f m, rolling %s, settled %.2f s of physics in %.1f s wall (%d threads)\n",
+        side, rolling.c_str(), settle_s, settle_wall, sim.threads());
     if (!bed_checkpoint.empty()) {
       if (auto error = write_checkpoint(sim, bed_checkpoint)) {
         std::fprintf(stderr, "bed: %s\n", error->c_str());
@@ -143,8 +158,9 @@ int main(int argc, char** argv) {
   m.expected_max_radius_m = r;
   Simulation timed = std::move(Simulation::create(m)).value();
   timed.restore_state(sim.particles(), 0, sim.keyed_contacts());
-  std::printf("particles threads steps seconds particle_steps_per_s contacts_per_particle "
-              "engine_bytes_per_particle rss_mb rebuilds pairs_per_particle cpu_seconds\n");
+  std::printf(
+      "particles threads steps seconds particle_steps_per_s contacts_per_particle "
+      "engine_bytes_per_particle rss_mb rebuilds pairs_per_particle cpu_seconds\n");
   for (int threads : thread_counts) {
     timed.set_threads(threads);
     timed.run_steps(200);
@@ -158,7 +174,8 @@ int main(int argc, char** argv) {
     std::printf("%zu %d %llu %.3f %.4g %.3f %.0f %.1f %zu %.2f %.3f\n", n, threads,
                 (unsigned long long)timed_steps, secs, double(n) * timed_steps / secs, zpp,
                 double(timed.memory_bytes()) / double(n), resident_megabytes(),
-                timed.neighbour_rebuilds() - rebuilds0, double(timed.pair_count()) / double(n), cpu);
+                timed.neighbour_rebuilds() - rebuilds0, double(timed.pair_count()) / double(n),
+                cpu);
     std::fflush(stdout);
   }
   if (!final_checkpoint.empty()) {
