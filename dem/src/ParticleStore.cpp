@@ -35,55 +35,71 @@ void ParticleStore::push_back_member(const ParticleSpec& s, std::int32_t body_in
 }
 
 namespace {
-template <typename T>
-void permute_field(std::vector<T>& field, const std::vector<std::uint32_t>& order,
-                   std::vector<T>& scratch) {
-  scratch.resize(field.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = field[order[k]];
-  field.swap(scratch);
+
+// The cycles of a permutation (new index k takes old index order[k]) that move anything, as
+// runs of indices: within a run, each index takes the element of the next, the last that of
+// the first. Found once and applied to every field in place.
+struct PermutationCycles {
+  std::vector<std::uint32_t> points;
+  std::vector<std::uint32_t> run_end;
+};
+
+PermutationCycles cycles_of(const std::vector<std::uint32_t>& order) {
+  PermutationCycles c;
+  std::vector<std::uint8_t> seen(order.size(), 0);
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    if (seen[k] || order[k] == k) continue;
+    std::uint32_t j = k;
+    do {
+      c.points.push_back(j);
+      seen[j] = 1;
+      j = order[j];
+    } while (j != k);
+    c.run_end.push_back(std::uint32_t(c.points.size()));
+  }
+  return c;
 }
+
+// Elements per particle: `per` consecutive entries of `field` belong to each particle.
+template <typename T>
+void permute_in_place(std::vector<T>& field, const PermutationCycles& c, std::size_t per = 1) {
+  if (field.empty()) return;
+  std::size_t begin = 0;
+  for (const std::uint32_t end : c.run_end) {
+    for (std::size_t w = 0; w < per; ++w) {
+      T first = field[c.points[begin] * per + w];
+      for (std::size_t q = begin; q + 1 < end; ++q)
+        field[c.points[q] * per + w] = field[c.points[q + 1] * per + w];
+      field[c.points[end - 1] * per + w] = first;
+    }
+    begin = end;
+  }
+}
+
 }  // namespace
 
+// In place: a rebuild of a settled or slowly moving bed moves few particles, and copying every
+// field through scratch arrays allocated at each rebuild (the wall and mesh slots are 544 B per
+// particle) took 13 % of the time settling 500k spheres, most of it in page faults.
 void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
-  {
-    std::vector<Vec3> s;
-    permute_field(position, order, s);
-    permute_field(velocity, order, s);
-    permute_field(omega, order, s);
-    permute_field(force, order, s);
-    permute_field(torque, order, s);
-  }
-  {
-    std::vector<double> s;
-    permute_field(radius, order, s);
-    permute_field(mass, order, s);
-    permute_field(inv_mass, order, s);
-    permute_field(inv_inertia, order, s);
-  }
-  {
-    std::vector<std::uint32_t> s;
-    permute_field(material, order, s);
-    permute_field(family, order, s);
-    permute_field(id, order, s);
-  }
-  {
-    std::vector<std::int32_t> s;
-    permute_field(body, order, s);
-  }
-  {
-    std::vector<std::uint8_t> s;
-    permute_field(wall_slot_mask, order, s);
-  }
-  std::vector<WallContactSlot> slots(wall_slots.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    for (int w = 0; w < kWallSlots; ++w)
-      slots[k * kWallSlots + w] = wall_slots[std::size_t(order[k]) * kWallSlots + w];
-  wall_slots.swap(slots);
-  std::vector<MeshContactSlot> mslots(mesh_slots.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    for (int w = 0; w < kMeshSlots; ++w)
-      mslots[k * kMeshSlots + w] = mesh_slots[std::size_t(order[k]) * kMeshSlots + w];
-  mesh_slots.swap(mslots);
+  const PermutationCycles c = cycles_of(order);
+  if (c.points.empty()) return;
+  permute_in_place(position, c);
+  permute_in_place(velocity, c);
+  permute_in_place(omega, c);
+  permute_in_place(force, c);
+  permute_in_place(torque, c);
+  permute_in_place(radius, c);
+  permute_in_place(mass, c);
+  permute_in_place(inv_mass, c);
+  permute_in_place(inv_inertia, c);
+  permute_in_place(material, c);
+  permute_in_place(family, c);
+  permute_in_place(id, c);
+  permute_in_place(body, c);
+  permute_in_place(wall_slot_mask, c);
+  permute_in_place(wall_slots, c, kWallSlots);
+  permute_in_place(mesh_slots, c, kMeshSlots);
 }
 
 std::size_t ParticleStore::memory_bytes() const {
