@@ -36,7 +36,7 @@ inline void store(double* pack, std::size_t field, std::size_t l, const Vec3& v)
 // that the loop runs as SIMD code. Each line does what the scalar slot function does, in the
 // same order, so that the results are the same bits (the engine is built without contraction
 // into fused multiply-adds); RollingModel and damping are template arguments, as each run has one.
-template <RollingModel kRolling, bool kDamped, bool kOneMaterial>
+template <RollingModel kRolling, bool kDamped, bool kOneCoefficientSet>
 void batch_contact_law(double* __restrict packs, std::size_t pack_count,
                        const std::uint32_t* __restrict pair_index,
                        const PairCoefficients* __restrict table, bool wait_collision_time,
@@ -48,8 +48,8 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
     // GCC 12 then fails to vectorize; each lane writes only its own results.
 #pragma GCC ivdep
     for (std::size_t l = 0; l < kPack; ++l) {
-      // One particle material: one set of coefficients, loaded once rather than per lane.
-      const PairCoefficients& cc = kOneMaterial ? table[0] : table[pack_pairs[l]];
+      // One set of coefficients for the whole block: loaded once rather than per lane.
+      const PairCoefficients& cc = kOneCoefficientSet ? table[0] : table[pack_pairs[l]];
       const Vec3 d = load(pack, kDx, l);
       const double ri = pack[kRi * kPack + l];
       const double rj = pack[kRj * kPack + l];
@@ -142,16 +142,15 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
 using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*, bool,
                           double);
 
-template <RollingModel kRolling, bool kOneMaterial>
+template <RollingModel kRolling, bool kOneCoefficientSet>
 BatchLaw batch_law_for(bool damped) {
-  return damped ? &batch_contact_law<kRolling, true, kOneMaterial>
-                : &batch_contact_law<kRolling, false, kOneMaterial>;
+  return damped ? &batch_contact_law<kRolling, true, kOneCoefficientSet>
+                : &batch_contact_law<kRolling, false, kOneCoefficientSet>;
 }
 
 template <RollingModel kRolling>
-BatchLaw batch_law_for(bool damped, bool one_material) {
-  return one_material ? batch_law_for<kRolling, true>(damped)
-                      : batch_law_for<kRolling, false>(damped);
+BatchLaw batch_law_for(bool damped, bool one_set) {
+  return one_set ? batch_law_for<kRolling, true>(damped) : batch_law_for<kRolling, false>(damped);
 }
 
 }  // namespace
@@ -285,6 +284,8 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const std::uint32_t* __restrict list_index = list_index_.data();
   std::uint32_t* __restrict pair_coefficients = pair_coefficients_.data();
   const std::size_t count = count_;
+  const std::uint32_t first_pair = material[first[0]] * material_count + material[second[0]];
+  bool one_set = true;
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t i = first[c];
     const std::uint32_t j = second[c];
@@ -303,6 +304,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     store(pack, kTx, l, s.tangential_m);
     pack[kAge * kPack + l] = s.age_s;
     pair_coefficients[c] = material[i] * material_count + material[j];
+    one_set &= pair_coefficients[c] == first_pair;
   }
   // The last pack is filled up with copies of the last contact; their results are dropped.
   const std::size_t pack_count = (count_ + kPack - 1) / kPack;
@@ -312,13 +314,16 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     pair_coefficients_[c] = pair_coefficients_[count_ - 1];
   }
   const bool damped = models.damping != DampingModel::none;
-  const bool one_material = material_count == 1;
-  BatchLaw law = batch_law_for<RollingModel::none>(damped, one_material);
+  // Every pair of the block of one material pair (one particle material in the run, or a
+  // block inside one phase of a mixture; the walls' materials count in the table's size, so the
+  // size alone does not tell): the law takes that pair's coefficients as the whole table.
+  BatchLaw law = batch_law_for<RollingModel::none>(damped, one_set);
   if (models.rolling == RollingModel::constant_torque)
-    law = batch_law_for<RollingModel::constant_torque>(damped, one_material);
+    law = batch_law_for<RollingModel::constant_torque>(damped, one_set);
   else if (models.rolling == RollingModel::cdt)
-    law = batch_law_for<RollingModel::cdt>(damped, one_material);
-  law(packs, pack_count, pair_coefficients_.data(), materials.particle_pair_table(),
+    law = batch_law_for<RollingModel::cdt>(damped, one_set);
+  const PairCoefficients* table = materials.particle_pair_table();
+  law(packs, pack_count, pair_coefficients_.data(), one_set ? table + first_pair : table,
       models.constant_torque.wait_collision_time, dt_s);
   for (std::size_t c = 0; c < count_; ++c) {
     const double* pack = packs + (c / kPack) * kPackDoubles;

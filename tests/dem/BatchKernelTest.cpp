@@ -1,11 +1,13 @@
 // The batch contact kernel (TouchingPairs.cpp, SIMD over packs of contacts) against the scalar
 // kernel (ContactKernel.h) that runs with the energy ledger on: a run must give the same bits
 // either way, for every model combination the batch kernel covers, with two materials (and with
-// one, which takes the kernel's one-material path) and several radii, on two threads.
+// one in use, which takes the kernel's one-coefficient-set path) and several radii, on two
+// threads.
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <ostream>
+#include <random>
 
 #include "DemTestSupport.h"
 #include "dem/TouchingPairs.h"
@@ -19,21 +21,32 @@ struct Combination {
   DampingModel damping;
   bool wait_collision_time;
   bool two_materials = true;
+  bool second_material_used = true;
 };
 
 // gtest prints the parameter of a failed test by this.
 void PrintTo(const Combination& c, std::ostream* os) { *os << c.name; }
 
-ParticleStore run(SimulationSettings s, bool ledger) {
+struct RunResult {
+  ParticleStore particles;
+  std::size_t contact_steps = 0;  // touching sphere pairs summed over the steps
+};
+
+RunResult run(SimulationSettings s, bool ledger) {
   s.energy_ledger = ledger;
   Simulation sim = test::make_simulation(s);
-  sim.run_steps(3000);
+  RunResult out;
+  for (int step = 0; step < 3000; ++step) {
+    sim.run_steps(1);
+    out.contact_steps += sim.particle_contacts();
+  }
   ParticleStore p = sim.particles();
   // Compare in id order: both runs sort alike, but say so rather than rely on it.
   std::vector<std::uint32_t> order(p.size());
   for (std::size_t k = 0; k < p.size(); ++k) order[p.id[k]] = std::uint32_t(k);
   p.permute(order);
-  return p;
+  out.particles = std::move(p);
+  return out;
 }
 
 bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
@@ -51,13 +64,27 @@ TEST_P(BatchKernel, GivesTheScalarKernelsBits) {
   // A second material on every third sphere: the kernel reads its pair's coefficients.
   if (c.two_materials) {
     s.materials.push_back(test::test_material(0.3, 0.8, 0.4, 3e7));
-    for (std::size_t k = 0; k < s.particles.size(); k += 3) s.particles[k].material = 1;
+    if (c.second_material_used)
+      for (std::size_t k = 0; k < s.particles.size(); k += 3) s.particles[k].material = 1;
   }
+  // Random velocities of up to 1 m/s: the spheres collide from the first steps on, rather than
+  // only where they land after falling (3000 steps are a few milliseconds).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> speed(-0.6, 0.6);
+  for (ParticleSpec& sphere : s.particles)
+    sphere.velocity_m_s = {speed(random), speed(random), speed(random)};
   ASSERT_TRUE(TouchingPairs::batch_kernel_covers(s.models, false));
   ASSERT_FALSE(TouchingPairs::batch_kernel_covers(s.models, true));
 
-  const ParticleStore batch = run(s, false);
-  const ParticleStore scalar = run(s, true);
+  const RunResult batch_run = run(s, false);
+  const RunResult scalar_run = run(s, true);
+  const ParticleStore& batch = batch_run.particles;
+  const ParticleStore& scalar = scalar_run.particles;
+  // Enough contacts for the comparison to mean anything: over ten touching pairs a step on
+  // average (about 22 in these runs; without the initial velocities the bed only fell, with a
+  // handful of contacts in all).
+  EXPECT_GT(batch_run.contact_steps, 3000u * 10u);
+  EXPECT_EQ(batch_run.contact_steps, scalar_run.contact_steps);
   EXPECT_TRUE(same_bits(batch.position, scalar.position));
   EXPECT_TRUE(same_bits(batch.velocity, scalar.velocity));
   EXPECT_TRUE(same_bits(batch.omega, scalar.omega));
@@ -78,7 +105,11 @@ INSTANTIATE_TEST_SUITE_P(
         Combination{"NoRolling", RollingModel::none, DampingModel::restitution_paper, true},
         Combination{"Undamped", RollingModel::constant_torque, DampingModel::none, true},
         Combination{"OneMaterial", RollingModel::constant_torque, DampingModel::restitution_paper,
-                    true, false}),
+                    true, false},
+        // Two in the table, one in use (as in the plowshare cell, whose second is the steel of
+        // the walls): the kernel takes the one-set path with that pair's coefficients.
+        Combination{"SecondMaterialUnused", RollingModel::constant_torque,
+                    DampingModel::restitution_paper, true, true, false}),
     [](const ::testing::TestParamInfo<Combination>& info) { return std::string(info.param.name); });
 
 }  // namespace
