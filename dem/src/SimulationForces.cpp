@@ -39,27 +39,6 @@ inline double surface_power_w(const ContactOutput& out, const Vec3& surface_velo
 
 }  // namespace
 
-// The wall slots (kWallSlots lines of history per particle) are read only by particles near a
-// face, far apart in memory: without this, every wall contact waits for its slot from memory
-// (a third of evaluate_walls' time in a profile of the box bench). Asked for before the block's
-// pair passes, they have arrived when the walls are evaluated.
-void Simulation::prefetch_wall_slots(std::uint32_t row_begin, std::uint32_t row_stop) const {
-  const ParticleStore& p = particles_;
-  for (std::uint32_t i = row_begin; i < row_stop; ++i) {
-    const std::uint32_t used = p.wall_slot_mask[i];
-    if (!(face_candidates_[i] | moving_face_bits_ | used) && !check_all_faces_) continue;
-    // The slot a new contact takes is the first free one: slot 0 when none is in use.
-    const std::uint32_t wanted = used != 0 ? used : 1u;
-    const char* first = reinterpret_cast<const char*>(&p.wall_slots[std::size_t(i) * kWallSlots]);
-    for (int k = 0; k < kWallSlots; ++k) {
-      if (!(wanted >> k & 1u)) continue;
-      const char* slot = first + k * sizeof(WallContactSlot);
-      __builtin_prefetch(slot, 1);
-      __builtin_prefetch(slot + sizeof(WallContactSlot) - 1, 1);
-    }
-  }
-}
-
 void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force,
                                 Vec3* wall_torque, unsigned* wall_count,
                                 std::size_t& overflow, ThreadLedger* ledger) const {
@@ -338,7 +317,6 @@ void Simulation::compute_forces(double history_dt_s) {
     TouchingPairs& pairs = touching_pairs_[tid];
     for (std::uint32_t block = b0; block < b1; block += kRowsPerBlock) {
       const std::uint32_t block_end = std::min<std::uint32_t>(block + kRowsPerBlock, b1);
-      if (!faces_.empty()) prefetch_wall_slots(block, block_end);
       const std::size_t block_pairs = pairs.collect(p, rows, partner, block, block_end, history_);
       pp_contacts += block_pairs;
       pairs.evaluate(p, materials_, models, history_, dt, ledger_on);

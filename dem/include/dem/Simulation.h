@@ -181,7 +181,6 @@ class Simulation {
   std::uint32_t moving_face_bits_ = 0;
   bool check_all_faces_ = false;
   void find_face_candidates();
-  void prefetch_wall_slots(std::uint32_t row_begin, std::uint32_t row_stop) const;
   std::vector<bool> wall_enabled_;
   std::vector<WallLoad> wall_loads_;
   std::vector<MeshWallGeometry> meshes_;
