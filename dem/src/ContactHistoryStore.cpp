@@ -36,11 +36,11 @@ std::vector<KeyedContact> ContactHistoryStore::export_keyed(const NeighborList& 
 
 void ContactHistoryStore::import_keyed(const std::vector<KeyedContact>& keyed,
                                        const NeighborList& list, const ParticleStore& p,
-                                       std::uint32_t id_count) {
+                                       std::uint32_t id_count, bool keep_rolling) {
   const auto& rows = list.row_start();
   const auto& partner = list.partner();
   states_.assign(partner.size(), PairHistory{});
-  if (keep_rolling_)
+  if (keep_rolling)
     rolling_.assign(partner.size(), Vec3{});
   else
     rolling_.clear();

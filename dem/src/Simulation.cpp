@@ -305,8 +305,8 @@ void Simulation::rebuild() {
                                                 std::size_t(threads_)));
   neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
   index_particles();
-  history_.keep_rolling(settings_.models.rolling == RollingModel::epsd);
-  history_.import_keyed(keyed, neighbors_, particles_, next_id_);
+  history_.import_keyed(keyed, neighbors_, particles_, next_id_,
+                        settings_.models.rolling == RollingModel::epsd);
   reference_position_ = particles_.position;
   find_face_candidates();
 

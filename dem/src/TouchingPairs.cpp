@@ -284,7 +284,6 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const std::uint32_t* __restrict list_index = list_index_.data();
   std::uint32_t* __restrict pair_coefficients = pair_coefficients_.data();
   const std::size_t count = count_;
-  const std::uint32_t first_pair = material[first[0]] * material_count + material[second[0]];
   bool one_set = true;
   for (std::size_t c = 0; c < count; ++c) {
     const std::uint32_t i = first[c];
@@ -304,7 +303,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     store(pack, kTx, l, s.tangential_m);
     pack[kAge * kPack + l] = s.age_s;
     pair_coefficients[c] = material[i] * material_count + material[j];
-    one_set &= pair_coefficients[c] == first_pair;
+    one_set &= pair_coefficients[c] == pair_coefficients[0];
   }
   // The last pack is filled up with copies of the last contact; their results are dropped.
   const std::size_t pack_count = (count_ + kPack - 1) / kPack;
@@ -323,7 +322,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   else if (models.rolling == RollingModel::cdt)
     law = batch_law_for<RollingModel::cdt>(damped, one_set);
   const PairCoefficients* table = materials.particle_pair_table();
-  law(packs, pack_count, pair_coefficients_.data(), one_set ? table + first_pair : table,
+  law(packs, pack_count, pair_coefficients_.data(), one_set ? table + pair_coefficients_[0] : table,
       models.constant_torque.wait_collision_time, dt_s);
   for (std::size_t c = 0; c < count_; ++c) {
     const double* pack = packs + (c / kPack) * kPackDoubles;

@@ -23,7 +23,7 @@ inline bool keyed_before(const KeyedContact& x, const KeyedContact& y) {
 }
 
 // Per-pair state aligned with the neighbour list, carried across rebuilds by particle id. The
-// epsd rolling spring has its own array, empty unless keep_rolling(true).
+// epsd rolling spring has its own array, empty unless import_keyed was told to keep it.
 class ContactHistoryStore {
  public:
   std::vector<PairHistory>& states() { return states_; }
@@ -32,8 +32,6 @@ class ContactHistoryStore {
   std::vector<Vec3>& rolling() { return rolling_; }
   // One byte per pair, set while in contact: non-touching pairs never read their state.
   std::vector<std::uint8_t>& active() { return active_; }
-  // Whether the rolling springs are kept (the epsd model): from the next import on.
-  void keep_rolling(bool keep) { keep_rolling_ = keep; }
 
   // The pair's whole state, as the contact models take it.
   ContactState state(std::size_t k) const {
@@ -48,9 +46,9 @@ class ContactHistoryStore {
   std::vector<KeyedContact> export_keyed(const NeighborList& list,
                                          const ParticleStore& particles) const;
   // Sizes the store to the list and fills it from keyed contacts sorted by keyed_before
-  // (others start empty).
+  // (others start empty); keep_rolling (the epsd model runs) keeps their rolling springs.
   void import_keyed(const std::vector<KeyedContact>& keyed, const NeighborList& list,
-                    const ParticleStore& particles, std::uint32_t id_count);
+                    const ParticleStore& particles, std::uint32_t id_count, bool keep_rolling);
   std::size_t memory_bytes() const {
     return states_.capacity() * sizeof(PairHistory) + rolling_.capacity() * sizeof(Vec3) +
            active_.capacity() + key_start_.capacity() * sizeof(std::uint32_t);
@@ -61,7 +59,6 @@ class ContactHistoryStore {
   std::vector<Vec3> rolling_;
   std::vector<std::uint8_t> active_;
   std::vector<std::uint32_t> key_start_;
-  bool keep_rolling_ = false;
 };
 
 }  // namespace plowshare::dem
