@@ -3,7 +3,7 @@
 // five walls, then a fixed number of steps at dt = 1e-5 s is timed for each thread count.
 //
 //   dem_box_bench [N=20000] [timed_steps=5000] [threads=1,2] [settle_s=0.4] [skin_m=0.001]
-//                 [bed_checkpoint] [final_checkpoint] [rolling=constant_torque]
+//                 [bed_checkpoint] [final_checkpoint] [rolling=constant_torque] [peer_data]
 //
 // rolling names the rolling-resistance model of the timed steps and of the settling:
 // constant_torque (the paper's engine, our default) or cdt (the LIGGGHTS deck's
@@ -12,7 +12,9 @@
 // With bed_checkpoint the settled bed is read from that file when it exists (and written to it
 // when not), so that two builds can be timed alternately from one bed without settling again;
 // final_checkpoint receives the state after the timed steps, so that two builds can be compared
-// bit for bit (cmp of the two files).
+// bit for bit (cmp of the two files). With peer_data the settled bed is also written there as a
+// LAMMPS data file, so that LIGGGHTS times the same bed (shared/peers/liggghts/bench_box.in in
+// mode settle with that file as init and tsettle 0 writes the restart its measure mode reads).
 #include <omp.h>
 #include <time.h>
 
@@ -30,6 +32,7 @@
 #include "dem/Checkpoint.h"
 #include "dem/RandomFill.h"
 #include "dem/Simulation.h"
+#include "LammpsBedWriter.h"
 
 using namespace plowshare::dem;
 
@@ -71,6 +74,7 @@ int main(int argc, char** argv) {
   const std::string bed_checkpoint = optional_path(6);
   const std::string final_checkpoint = optional_path(7);
   const std::string rolling = argc > 8 ? argv[8] : "constant_torque";
+  const std::string peer_data = optional_path(9);
   if (rolling != "constant_torque" && rolling != "cdt") {
     std::fprintf(stderr, "rolling: '%s' is not a model of this bench (constant_torque or cdt)\n",
                  rolling.c_str());
@@ -148,6 +152,16 @@ int main(int argc, char** argv) {
         return 1;
       }
     }
+  }
+
+  if (!peer_data.empty()) {
+    if (!plowshare::bench::write_lammps_bed(peer_data, "box bench bed (plowshare dem_box_bench)",
+                                            sim.particles(), soda.density_kg_m3, {0, 0, 0},
+                                            box.max_m)) {
+      std::fprintf(stderr, "peer_data: cannot write '%s'\n", peer_data.c_str());
+      return 1;
+    }
+    std::printf("# settled bed written to %s for the peer deck\n", peer_data.c_str());
   }
 
   // Continue at the production step: a fresh engine from the settled state, dt = 1e-5 s.

@@ -27,6 +27,7 @@
 #include "dem/ClumpInsertion.h"
 #include "dem/RandomFill.h"
 #include "dem/Simulation.h"
+#include "LammpsBedWriter.h"
 
 using namespace plowshare::dem;
 
@@ -63,23 +64,6 @@ MeshWallSettings blade(Vec3 lo, Vec3 hi, int n) {
   face(lo, dz, dy);
   face(lo + dx, dy, dz);
   return m;
-}
-
-// The settled bed as a LAMMPS data file of atom_style granular, with velocities and spins.
-void write_lammps_bed(const std::string& path, const ParticleStore& p, double density, double side) {
-  std::ofstream out(path);
-  out.precision(17);
-  out << "paddle bench bed (plowshare dem_paddle_bench)\n\n" << p.size() << " atoms\n2 atom types\n\n"
-      << -0.01 << " " << side + 0.01 << " xlo xhi\n"
-      << -0.01 << " " << side + 0.01 << " ylo yhi\n"
-      << -0.01 << " " << 4 * side << " zlo zhi\n\nAtoms\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    out << i + 1 << " 1 " << 2 * p.radius[i] << " " << density << " " << p.position[i].x << " "
-        << p.position[i].y << " " << p.position[i].z << "\n";
-  out << "\nVelocities\n\n";
-  for (std::size_t i = 0; i < p.size(); ++i)
-    out << i + 1 << " " << p.velocity[i].x << " " << p.velocity[i].y << " " << p.velocity[i].z << " "
-        << p.omega[i].x << " " << p.omega[i].y << " " << p.omega[i].z << "\n";
 }
 
 void write_ascii_stl(const std::string& path, const MeshWallSettings& m) {
@@ -191,7 +175,11 @@ int main(int argc, char** argv) {
               sim.particles().size(), side, settle_s,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   if (!peer_dir.empty()) {
-    write_lammps_bed(peer_dir + "/paddle_bed.data", sim.particles(), soda.density_kg_m3, side);
+    if (!plowshare::bench::write_lammps_bed(peer_dir + "/paddle_bed.data",
+                                            "paddle bench bed (plowshare dem_paddle_bench)",
+                                            sim.particles(), soda.density_kg_m3,
+                                            {-0.01, -0.01, -0.01}, {side + 0.01, side + 0.01, 4 * side}))
+      return std::fprintf(stderr, "peer_dir: cannot write %s/paddle_bed.data\n", peer_dir.c_str()), 1;
     write_ascii_stl(peer_dir + "/paddle.stl", paddle);
     std::ofstream vars(peer_dir + "/paddle_vars.in");
     vars.precision(17);

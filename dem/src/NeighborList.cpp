@@ -1,5 +1,7 @@
 #include "dem/NeighborList.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,15 +15,25 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   partner_.clear();
   if (n == 0) return;
 
-  Vec3 lo = p.position[0];
-  Vec3 hi = p.position[0];
+  // Minima and maxima are exact in any order: the threads cannot change the grid.
+  double lo_x = p.position[0].x, lo_y = p.position[0].y, lo_z = p.position[0].z;
+  double hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
   double r_max = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = p.position[i];
-    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-    r_max = std::max(r_max, p.radius[i]);
+  const long long nn = (long long)n;
+#pragma omp parallel for schedule(static) num_threads(threads) \
+    reduction(min : lo_x, lo_y, lo_z) reduction(max : hi_x, hi_y, hi_z, r_max)
+  for (long long ii = 0; ii < nn; ++ii) {
+    const Vec3& x = p.position[std::size_t(ii)];
+    lo_x = std::min(lo_x, x.x);
+    lo_y = std::min(lo_y, x.y);
+    lo_z = std::min(lo_z, x.z);
+    hi_x = std::max(hi_x, x.x);
+    hi_y = std::max(hi_y, x.y);
+    hi_z = std::max(hi_z, x.z);
+    r_max = std::max(r_max, p.radius[std::size_t(ii)]);
   }
+  const Vec3 lo{lo_x, lo_y, lo_z};
+  const Vec3 hi{hi_x, hi_y, hi_z};
   double h = 2.0 * r_max + skin_m;
   // Scattered particles would need a huge grid: coarsen until the grid is at most ~4 cells
   // per particle (correct, only slower).
@@ -42,22 +54,24 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   const double inv_h = 1.0 / h;
   cell_of_.resize(n);
   cell_start_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long ii = 0; ii < nn; ++ii) {
+    const std::size_t i = std::size_t(ii);
     const Vec3 d = p.position[i] - lo;
     const int ix = std::min(nx_ - 1, int(d.x * inv_h));
     const int iy = std::min(ny_ - 1, int(d.y * inv_h));
     const int iz = std::min(nz_ - 1, int(d.z * inv_h));
     cell_of_[i] = std::uint32_t(ix + nx_ * (iy + ny_ * iz));
-    ++cell_start_[cell_of_[i] + 1];
   }
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-  {
-    std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order[fill[cell_of_[i]]++] = std::uint32_t(i);
-  }
-  p.permute(order);
-  for (std::size_t c = 0; c < cells; ++c)
-    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) cell_of_[k] = c;
+  cell_fill_.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order[cell_fill_[cell_of_[i]]++] = std::uint32_t(i);
+  p.permute(order, threads);
+  const long long cell_count = (long long)cells;
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long long c = 0; c < cell_count; ++c)
+    for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) cell_of_[k] = std::uint32_t(c);
 
   count_.assign(n, 0);
   const int nx = nx_, ny = ny_, nz = nz_;
@@ -87,25 +101,49 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
           scan(cell, cell_start_[cell]);
         }
   };
-  const long long nn = (long long)n;
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long i = 0; i < nn; ++i) {
-    std::uint32_t k = 0;
-    visit(std::size_t(i), [&](std::uint32_t) { ++k; });
-    count_[i] = k;
-  }
-  for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] = row_start_[i] + count_[i];
-  partner_.resize(row_start_[n]);
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long long i = 0; i < nn; ++i) {
-    std::uint32_t k = row_start_[i];
-    visit(std::size_t(i), [&](std::uint32_t j) { partner_[k++] = j; });
+  // One pass: each thread lists the partners of its own rows in a buffer of its own, then
+  // copies them to their place once all counts are known (a count pass and a fill pass would
+  // test every distance twice). The lists are those of a serial build, bit for bit.
+  const int t_request = std::max(1, threads);
+  if (thread_partner_.size() < std::size_t(t_request)) thread_partner_.resize(std::size_t(t_request));
+  thread_pairs_.assign(std::size_t(t_request) + 1, 0);
+#pragma omp parallel num_threads(t_request)
+  {
+    const std::size_t t_count = std::size_t(omp_get_num_threads());
+    const std::size_t t = std::size_t(omp_get_thread_num());
+    const std::size_t i0 = n * t / t_count;
+    const std::size_t i1 = n * (t + 1) / t_count;
+    // A local vector: the threads' vectors sit side by side, and each push_back writes its own.
+    std::vector<std::uint32_t> mine = std::move(thread_partner_[t]);
+    mine.clear();
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::size_t before = mine.size();
+      visit(i, [&](std::uint32_t j) { mine.push_back(j); });
+      count_[i] = std::uint32_t(mine.size() - before);
+    }
+    thread_pairs_[t + 1] = mine.size();
+#pragma omp barrier
+#pragma omp single
+    {
+      for (std::size_t s = 0; s < t_count; ++s) thread_pairs_[s + 1] += thread_pairs_[s];
+      partner_.resize(thread_pairs_[t_count]);
+      row_start_[n] = std::uint32_t(thread_pairs_[t_count]);
+    }
+    std::uint32_t k = std::uint32_t(thread_pairs_[t]);
+    for (std::size_t i = i0; i < i1; ++i) {
+      row_start_[i] = k;
+      k += count_[i];
+    }
+    std::copy(mine.begin(), mine.end(), partner_.begin() + std::ptrdiff_t(thread_pairs_[t]));
+    thread_partner_[t] = std::move(mine);
   }
 }
 
 std::size_t NeighborList::memory_bytes() const {
+  std::size_t buffers = 0;
+  for (const auto& b : thread_partner_) buffers += b.capacity();
   return (cell_of_.capacity() + cell_start_.capacity() + row_start_.capacity() +
-          partner_.capacity() + count_.capacity()) *
+          partner_.capacity() + count_.capacity() + cell_fill_.capacity() + buffers) *
          sizeof(std::uint32_t);
 }
 

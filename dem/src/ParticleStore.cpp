@@ -1,5 +1,8 @@
 #include "dem/ParticleStore.h"
 
+#include <omp.h>
+
+#include <algorithm>
 #include <numbers>
 
 namespace plowshare::dem {
@@ -81,25 +84,39 @@ void permute_in_place(std::vector<T>& field, const PermutationCycles& c, std::si
 // In place: a rebuild of a settled or slowly moving bed moves few particles, and copying every
 // field through scratch arrays allocated at each rebuild (the wall and mesh slots are 544 B per
 // particle) took 13 % of the time settling 500k spheres, most of it in page faults.
-void ParticleStore::permute(const std::vector<std::uint32_t>& order) {
+void ParticleStore::permute(const std::vector<std::uint32_t>& order, int threads) {
   const PermutationCycles c = cycles_of(order);
   if (c.points.empty()) return;
-  permute_in_place(position, c);
-  permute_in_place(velocity, c);
-  permute_in_place(omega, c);
-  permute_in_place(force, c);
-  permute_in_place(torque, c);
-  permute_in_place(radius, c);
-  permute_in_place(mass, c);
-  permute_in_place(inv_mass, c);
-  permute_in_place(inv_inertia, c);
-  permute_in_place(material, c);
-  permute_in_place(family, c);
-  permute_in_place(id, c);
-  permute_in_place(body, c);
-  permute_in_place(wall_slot_mask, c);
-  permute_in_place(wall_slots, c, kWallSlots);
-  permute_in_place(mesh_slots, c, kMeshSlots);
+  // The slots are most of the bytes (352 of the mesh, 192 of the walls per particle): one
+  // thread takes the mesh slots, the others the rest, field by field.
+#pragma omp parallel num_threads(std::max(1, threads))
+#pragma omp single
+  {
+#pragma omp task
+    permute_in_place(mesh_slots, c, kMeshSlots);
+#pragma omp task
+    permute_in_place(wall_slots, c, kWallSlots);
+#pragma omp task
+    {
+      permute_in_place(position, c);
+      permute_in_place(velocity, c);
+      permute_in_place(omega, c);
+      permute_in_place(force, c);
+      permute_in_place(torque, c);
+    }
+#pragma omp task
+    {
+      permute_in_place(radius, c);
+      permute_in_place(mass, c);
+      permute_in_place(inv_mass, c);
+      permute_in_place(inv_inertia, c);
+      permute_in_place(material, c);
+      permute_in_place(family, c);
+      permute_in_place(id, c);
+      permute_in_place(body, c);
+      permute_in_place(wall_slot_mask, c);
+    }
+  }
 }
 
 std::size_t ParticleStore::memory_bytes() const {

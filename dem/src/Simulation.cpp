@@ -291,22 +291,31 @@ void Simulation::rebuild_now() {
 }
 
 void Simulation::rebuild() {
-  std::vector<KeyedContact> keyed;
-  if (pending_contacts_) {
-    keyed = std::move(*pending_contacts_);
-    pending_contacts_.reset();
-  } else {
-    keyed = history_.export_keyed(neighbors_, particles_);
-  }
   // Small systems run on fewer threads: a fork and a barrier cost more than they save there.
   // The choice depends only on the particle count, so runs stay reproducible.
   const std::size_t per_thread = std::max<std::size_t>(1, settings_.min_particles_per_thread);
+  const int list_threads = active_threads_;  // the threads of the list being replaced
   active_threads_ = int(std::clamp<std::size_t>(particles_.size() / per_thread, 1,
                                                 std::size_t(threads_)));
+  // Contacts seeded or restored come keyed by id; between steps the histories are carried
+  // from one list to the next by the particles' new indices, without keys or a sort.
+  std::vector<KeyedContact> keyed;
+  const bool from_keys = pending_contacts_.has_value();
+  if (from_keys) {
+    keyed = std::move(*pending_contacts_);
+    pending_contacts_.reset();
+  } else {
+    history_.export_carried(neighbors_, particles_, carried_, carried_rolling_,
+                            std::max(1, list_threads));
+  }
   neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
   index_particles();
-  history_.import_keyed(keyed, neighbors_, particles_, next_id_,
-                        settings_.models.rolling == RollingModel::epsd);
+  const bool keep_rolling = settings_.models.rolling == RollingModel::epsd;
+  if (from_keys)
+    history_.import_keyed(keyed, neighbors_, particles_, next_id_, keep_rolling);
+  else
+    history_.import_carried(carried_, carried_rolling_, neighbors_, particles_, index_of_id_,
+                            keep_rolling, active_threads_);
   reference_position_ = particles_.position;
   find_face_candidates();
 
@@ -500,6 +509,7 @@ std::size_t Simulation::memory_bytes() const {
          neighbors_.memory_bytes() +
          history_.memory_bytes() +
          reference_position_.capacity() * sizeof(Vec3) + order_.capacity() * 4 +
+         carried_.capacity() * sizeof(CarriedContact) + carried_rolling_.capacity() * sizeof(Vec3) +
          (spill_force_.capacity() + spill_torque_.capacity()) * sizeof(Vec3);
 }
 

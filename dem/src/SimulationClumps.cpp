@@ -50,7 +50,10 @@ double place_members(const BodyStore& b, std::size_t k, const ClumpTemplate& t,
 
 void Simulation::index_particles() {
   index_of_id_.assign(next_id_, 0);
-  for (std::size_t i = 0; i < particles_.size(); ++i) index_of_id_[particles_.id[i]] = std::uint32_t(i);
+  const long long n = (long long)particles_.size();
+  // Ids are unique: the threads write disjoint entries.
+#pragma omp parallel for schedule(static) num_threads(active_threads_)
+  for (long long i = 0; i < n; ++i) index_of_id_[particles_.id[std::size_t(i)]] = std::uint32_t(i);
 }
 
 ErrorText Simulation::add_clumps(std::span<const ClumpSpec> specs) {

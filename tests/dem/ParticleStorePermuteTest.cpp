@@ -1,6 +1,7 @@
 // ParticleStore::permute reorders every field in place by following the permutation's cycles:
 // new index k takes the particle at old index order[k], for fixed points, swaps and longer
-// cycles alike, the per-particle slot blocks included.
+// cycles alike, the per-particle slot blocks included, on one thread or with the fields shared
+// out to two.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -96,6 +97,14 @@ TEST(ParticleStorePermute, IdentityLeavesEverythingAndReverseTwiceRestores) {
   expect_taken_from(p, before, reverse);
   p.permute(reverse);
   expect_taken_from(p, before, {0, 1, 2, 3, 4, 5, 6});
+}
+
+TEST(ParticleStorePermute, FieldsPermutedOnTwoThreadsAsOnOne) {
+  const ParticleStore before = labelled_store();
+  const std::vector<std::uint32_t> order = {0, 5, 3, 6, 2, 1, 4};
+  ParticleStore after = before;
+  after.permute(order, 2);
+  expect_taken_from(after, before, order);
 }
 
 }  // namespace

@@ -22,6 +22,18 @@ inline bool keyed_before(const KeyedContact& x, const KeyedContact& y) {
   return x.low_id != y.low_id ? x.low_id < y.low_id : x.high_id < y.high_id;
 }
 
+// A touching pair's history on its way from one list to the next at a rebuild: the ids of the
+// pair's row particle and partner, and the state oriented from the row particle, as the list
+// before the rebuild held it (the epsd rolling spring travels beside it, in its own array).
+// Unlike KeyedContact it needs no sort: the next list finds each pair by its particles' new
+// indices. 40 bytes: the buffer is kept from one rebuild to the next.
+struct CarriedContact {
+  Vec3 tangential_m;
+  double age_s = 0.0;
+  std::uint32_t row_id = 0;
+  std::uint32_t partner_id = 0;
+};
+
 // Per-pair state aligned with the neighbour list, carried across rebuilds by particle id. The
 // epsd rolling spring has its own array, empty unless import_keyed was told to keep it.
 class ContactHistoryStore {
@@ -49,6 +61,19 @@ class ContactHistoryStore {
   // (others start empty); keep_rolling (the epsd model runs) keeps their rolling springs.
   void import_keyed(const std::vector<KeyedContact>& keyed, const NeighborList& list,
                     const ParticleStore& particles, std::uint32_t id_count, bool keep_rolling);
+  // Active contacts (age > 0) of the current list into `out`, and their rolling springs into
+  // `rolling_out` when this store keeps them (else it is left empty), in list order; `threads`
+  // split the rows. The vectors' capacity is reused from one rebuild to the next.
+  void export_carried(const NeighborList& list, const ParticleStore& particles,
+                      std::vector<CarriedContact>& out, std::vector<Vec3>& rolling_out,
+                      int threads);
+  // As import_keyed, from carried contacts: index_of_id maps a particle id to its index in the
+  // re-sorted particles. A carried pair the list no longer holds is dropped, as in import_keyed;
+  // the two imports give the same bits.
+  void import_carried(const std::vector<CarriedContact>& carried,
+                      const std::vector<Vec3>& carried_rolling, const NeighborList& list,
+                      const ParticleStore& particles, const std::vector<std::uint32_t>& index_of_id,
+                      bool keep_rolling, int threads);
   std::size_t memory_bytes() const {
     return states_.capacity() * sizeof(PairHistory) + rolling_.capacity() * sizeof(Vec3) +
            active_.capacity() + key_start_.capacity() * sizeof(std::uint32_t);
@@ -59,6 +84,8 @@ class ContactHistoryStore {
   std::vector<Vec3> rolling_;
   std::vector<std::uint8_t> active_;
   std::vector<std::uint32_t> key_start_;
+  std::vector<std::size_t> chunk_start_;  // export_carried: where each thread's rows begin
+  void size_to(const NeighborList& list, bool keep_rolling);
 };
 
 }  // namespace plowshare::dem

@@ -28,6 +28,9 @@ class NeighborList {
   std::vector<std::uint32_t> row_start_;
   std::vector<std::uint32_t> partner_;
   std::vector<std::uint32_t> count_;
+  std::vector<std::uint32_t> cell_fill_;  // the counting sort's next slot per cell
+  std::vector<std::vector<std::uint32_t>> thread_partner_;  // per thread, kept between rebuilds
+  std::vector<std::size_t> thread_pairs_;                   // where each thread's pairs begin
   int nx_ = 1, ny_ = 1, nz_ = 1;
 };
 

@@ -69,7 +69,8 @@ struct ParticleStore {
   void push_back_member(const ParticleSpec& spec, std::int32_t body_index, double body_mass_kg,
                         std::uint32_t new_id);
   // Reorders every field: new index k takes the particle at old index order[k].
-  void permute(const std::vector<std::uint32_t>& order);
+  // `threads` permute the fields side by side (each field by one thread).
+  void permute(const std::vector<std::uint32_t>& order, int threads = 1);
   std::size_t memory_bytes() const;
 };
 

@@ -247,6 +247,9 @@ class Simulation {
   std::vector<Vec3> wall_origin_;
 
   std::optional<std::vector<KeyedContact>> pending_contacts_;
+  // The touching pairs' histories between two lists at a rebuild (capacity kept).
+  std::vector<CarriedContact> carried_;
+  std::vector<Vec3> carried_rolling_;
   std::vector<Vec3> reference_position_;
   std::vector<std::uint32_t> order_;
   // Thread partition of particles and spill buffers for partners beyond a thread's range.
