@@ -1,5 +1,6 @@
 #include "dem/Checkpoint.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -140,6 +141,16 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
       p.wall_slot_mask.size() != n || p.mesh_slots.size() != n * kMeshSlots || p.body.size() != n ||
       b.member_count.size() != b.position.size())
     return "checkpoint '" + path + "' is inconsistent";
+  {
+    // Ids name the particles in contact histories and index every particle by id: two particles
+    // with one id would share history and index entries.
+    std::vector<std::uint32_t> ids = p.id;
+    std::sort(ids.begin(), ids.end());
+    const auto twice = std::adjacent_find(ids.begin(), ids.end());
+    if (twice != ids.end())
+      return "checkpoint '" + path + "' is inconsistent: particle id " + std::to_string(*twice) +
+             " is given twice";
+  }
   if (f.threads != g.threads)
     std::fprintf(stderr,
                  "warning: checkpoint written with %lld threads, restarted with %lld: the "

@@ -22,7 +22,7 @@ std::vector<KeyedContact> ContactHistoryStore::export_keyed(const NeighborList& 
   if (states_.size() != partner.size()) return out;
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
     for (std::uint32_t k = rows[i]; k < rows[i + 1]; ++k) {
-      if (states_[k].age_s <= 0.0) continue;
+      if (!(states_[k].age_s > 0.0)) continue;  // as export_carried
       const ContactState s = state(k);
       const std::uint32_t a = p.id[i];
       const std::uint32_t b = p.id[partner[k]];

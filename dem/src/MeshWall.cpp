@@ -83,9 +83,12 @@ std::size_t MeshWallGeometry::sphere_contacts(const Vec3& centre, double radius,
   // The filter needs every triangle within reach at once; keep them in `out` while they fit.
   std::size_t n = 0, total = 0;
   // A centre farther than the reach from a triangle's box along one axis is farther than the
-  // reach from the triangle. The margin (1e-9 of the reach) keeps every triangle the exact test
-  // could let through despite its rounding: the same contacts, to the bit.
-  const double reach = radius * (1.0 + 1e-9);
+  // reach from the triangle. The margin (1e-9 of the reach, and 1e-12 of the coordinates, whose
+  // size sets the rounding of the differences) keeps every triangle the exact test could let
+  // through despite its rounding: the same contacts, to the bit, for any triangle whose closest
+  // point is computed to within that margin.
+  const double reach = radius * (1.0 + 1e-9) +
+                       1e-12 * (std::fabs(centre.x) + std::fabs(centre.y) + std::fabs(centre.z));
   for (auto t : scratch) {
     const std::array<Vec3, 2>& box = triangle_box_[t];
     if (centre.x < box[0].x - reach || centre.x > box[1].x + reach ||  //

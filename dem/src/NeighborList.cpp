@@ -9,6 +9,7 @@ namespace plowshare::dem {
 
 void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
                            std::vector<std::uint32_t>& order) {
+  threads = std::max(1, threads);
   const std::size_t n = p.size();
   order.resize(n);
   row_start_.assign(n + 1, 0);
@@ -104,7 +105,7 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   // One pass: each thread lists the partners of its own rows in a buffer of its own, then
   // copies them to their place once all counts are known (a count pass and a fill pass would
   // test every distance twice). The lists are those of a serial build, bit for bit.
-  const int t_request = std::max(1, threads);
+  const int t_request = threads;
   if (thread_partner_.size() < std::size_t(t_request)) thread_partner_.resize(std::size_t(t_request));
   thread_pairs_.assign(std::size_t(t_request) + 1, 0);
 #pragma omp parallel num_threads(t_request)

@@ -136,5 +136,19 @@ TEST(Checkpoint, RefusesAForeignOrTruncatedFile) {
   std::filesystem::remove(path);
 }
 
+TEST(Checkpoint, RefusesTwoParticlesWithOneId) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_twice.bin";
+  Simulation sim = test::make_simulation(churning_box());
+  sim.run_steps(10);
+  ASSERT_GE(sim.particles().size(), 2u);
+  sim.mutable_particles().id[1] = sim.particles().id[0];
+  ASSERT_FALSE(write_checkpoint(sim, path.string()).has_value());
+  Simulation other = test::make_simulation(churning_box());
+  const auto e = read_checkpoint(path.string(), other);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NE(e->find("given twice"), std::string::npos) << *e;
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace plowshare::dem

@@ -90,6 +90,21 @@ void carry_and_compare(bool rolling, int threads) {
   for (std::size_t k = 0; k < order.size(); ++k) moved += order[k] != k ? 1 : 0;
   ASSERT_GT(moved, 500u);  // the indices did change
 
+  // Some pairs change which of their particles is the row particle (the flip path runs).
+  std::vector<std::uint32_t> index = index_of_id(c.particles);
+  std::size_t flipped_pairs = 0;
+  for (const CarriedContact& cc : carried)
+    flipped_pairs += index[cc.row_id] > index[cc.partner_id] ? 1 : 0;
+  EXPECT_GT(flipped_pairs, 10u);
+  if (threads > 1) {
+    // The list built on several threads is the one-thread list.
+    ParticleStore again = c.particles;
+    NeighborList serial;
+    std::vector<std::uint32_t> serial_order;
+    serial.rebuild(again, 0.002, 1, serial_order);
+    EXPECT_EQ(serial.row_start(), next.row_start());
+    EXPECT_EQ(serial.partner(), next.partner());
+  }
   ContactHistoryStore by_key, by_index;
   by_key.import_keyed(keyed, next, c.particles, 600, rolling);
   by_index.import_carried(carried, carried_rolling, next, c.particles, index_of_id(c.particles),

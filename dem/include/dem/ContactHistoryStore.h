@@ -34,8 +34,9 @@ struct CarriedContact {
   std::uint32_t partner_id = 0;
 };
 
-// Per-pair state aligned with the neighbour list, carried across rebuilds by particle id. The
-// epsd rolling spring has its own array, empty unless import_keyed was told to keep it.
+// Per-pair state aligned with the neighbour list, carried across rebuilds by the particles' new
+// indices (or, for restarts and seeded contacts, keyed by particle id). The epsd rolling spring
+// has its own array, empty unless the import was told to keep it.
 class ContactHistoryStore {
  public:
   std::vector<PairHistory>& states() { return states_; }
