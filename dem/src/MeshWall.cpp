@@ -62,16 +62,6 @@ Result<MeshWallGeometry> MeshWallGeometry::create(const MeshWallSettings& s, dou
   double cell = cell_size_m;
   while ((span.x / cell + 1) * (span.y / cell + 1) * (span.z / cell + 1) > 8e6) cell *= 1.5;
   g.grid_ = TriangleGrid(g.vertices_, g.triangles_, cell, 0.0);
-  g.triangle_box_.reserve(g.triangles_.size());
-  for (const auto& f : g.triangles_) {
-    Vec3 a = g.vertices_[f[0]], b = a;
-    for (int k = 1; k < 3; ++k) {
-      const Vec3& v = g.vertices_[f[k]];
-      a = {std::min(a.x, v.x), std::min(a.y, v.y), std::min(a.z, v.z)};
-      b = {std::max(b.x, v.x), std::max(b.y, v.y), std::max(b.z, v.z)};
-    }
-    g.triangle_box_.push_back({a, b});
-  }
   g.topology_ = TriangleMeshTopology(g.triangles_, g.vertices_.size());
   return g;
 }
@@ -82,19 +72,7 @@ std::size_t MeshWallGeometry::sphere_contacts(const Vec3& centre, double radius,
   grid_.query(centre, radius, scratch);
   // The filter needs every triangle within reach at once; keep them in `out` while they fit.
   std::size_t n = 0, total = 0;
-  // A centre farther than the reach from a triangle's box along one axis is farther than the
-  // reach from the triangle. The margin (1e-9 of the reach, and 1e-12 of the coordinates, whose
-  // size sets the rounding of the differences) keeps every triangle the exact test could let
-  // through despite its rounding: the same contacts, to the bit, for any triangle whose closest
-  // point is computed to within that margin.
-  const double reach = radius * (1.0 + 1e-9) +
-                       1e-12 * (std::fabs(centre.x) + std::fabs(centre.y) + std::fabs(centre.z));
   for (auto t : scratch) {
-    const std::array<Vec3, 2>& box = triangle_box_[t];
-    if (centre.x < box[0].x - reach || centre.x > box[1].x + reach ||  //
-        centre.y < box[0].y - reach || centre.y > box[1].y + reach ||  //
-        centre.z < box[0].z - reach || centre.z > box[1].z + reach)
-      continue;
     const auto& f = triangles_[t];
     const TrianglePoint q = closest_point_on_triangle(centre, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]]);
     const double d = norm(centre - q.point);

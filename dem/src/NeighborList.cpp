@@ -105,10 +105,9 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   // One pass: each thread lists the partners of its own rows in a buffer of its own, then
   // copies them to their place once all counts are known (a count pass and a fill pass would
   // test every distance twice). The lists are those of a serial build, bit for bit.
-  const int t_request = threads;
-  if (thread_partner_.size() < std::size_t(t_request)) thread_partner_.resize(std::size_t(t_request));
-  thread_pairs_.assign(std::size_t(t_request) + 1, 0);
-#pragma omp parallel num_threads(t_request)
+  if (thread_partner_.size() < std::size_t(threads)) thread_partner_.resize(std::size_t(threads));
+  thread_pairs_.assign(std::size_t(threads) + 1, 0);
+#pragma omp parallel num_threads(threads)
   {
     const std::size_t t_count = std::size_t(omp_get_num_threads());
     const std::size_t t = std::size_t(omp_get_thread_num());

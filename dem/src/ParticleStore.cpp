@@ -1,7 +1,5 @@
 #include "dem/ParticleStore.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <numbers>
 

@@ -305,8 +305,7 @@ void Simulation::rebuild() {
     keyed = std::move(*pending_contacts_);
     pending_contacts_.reset();
   } else {
-    history_.export_carried(neighbors_, particles_, carried_, carried_rolling_,
-                            std::max(1, list_threads));
+    history_.export_carried(neighbors_, particles_, carried_, carried_rolling_, list_threads);
   }
   neighbors_.rebuild(particles_, skin_m_, active_threads_, order_);
   index_particles();

@@ -23,13 +23,17 @@ TriangleGrid::TriangleGrid(std::span<const Vec3> v, std::span<const std::array<s
   const std::size_t cells = std::size_t(dims_[0]) * dims_[1] * dims_[2];
   if (cells > 50'000'000) throw std::invalid_argument("TriangleGrid: cell size too small for the mesh");
   std::vector<std::uint32_t> count(cells + 1, 0);
-  auto for_cells = [&](std::uint32_t tri, auto&& visit) {
-    const auto& f = t[tri];
+  triangle_box_.reserve(t.size());
+  for (const auto& f : t) {
     Vec3 a = v[f[0]], b = v[f[0]];
     for (int k = 1; k < 3; ++k) {
       a = {std::min(a.x, v[f[k]].x), std::min(a.y, v[f[k]].y), std::min(a.z, v[f[k]].z)};
       b = {std::max(b.x, v[f[k]].x), std::max(b.y, v[f[k]].y), std::max(b.z, v[f[k]].z)};
     }
+    triangle_box_.push_back({a, b});
+  }
+  auto for_cells = [&](std::uint32_t tri, auto&& visit) {
+    const auto& [a, b] = triangle_box_[tri];
     std::array<long, 3> c0, c1;
     if (!cell_range(a - m, b + m, c0, c1)) return;
     for (long i = c0[0]; i <= c1[0]; ++i)
@@ -63,12 +67,25 @@ void TriangleGrid::query(const Vec3& centre, double radius, std::vector<std::uin
   std::array<long, 3> a, b;
   const Vec3 r{radius, radius, radius};
   if (!cell_range(centre - r, centre + r, a, b)) return;
+  // A centre farther than the reach from a triangle's box along one axis is farther than the
+  // reach from the triangle: most triangles of the cells around a sphere are, and they are left
+  // out before the sort and the closest-point test. The margin (1e-9 of the reach and 1e-12 of
+  // the coordinates, whose size sets the rounding) keeps every triangle an exact distance test
+  // could let through despite its rounding, so the contacts found are the same to the bit.
+  const double reach = radius * (1.0 + 1e-9) +
+                       1e-12 * (std::fabs(centre.x) + std::fabs(centre.y) + std::fabs(centre.z));
   for (long i = a[0]; i <= b[0]; ++i)
     for (long j = a[1]; j <= b[1]; ++j)
       for (long k = a[2]; k <= b[2]; ++k) {
         const std::size_t c = std::size_t((i * dims_[1] + j) * dims_[2] + k);
-        out.insert(out.end(), cell_triangles_.begin() + cells_begin_[c],
-                   cell_triangles_.begin() + cells_begin_[c + 1]);
+        for (std::uint32_t q = cells_begin_[c]; q < cells_begin_[c + 1]; ++q) {
+          const std::uint32_t tri = cell_triangles_[q];
+          const auto& [lo, hi] = triangle_box_[tri];
+          if (centre.x < lo.x - reach || centre.x > hi.x + reach || centre.y < lo.y - reach ||
+              centre.y > hi.y + reach || centre.z < lo.z - reach || centre.z > hi.z + reach)
+            continue;
+          out.push_back(tri);
+        }
       }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());

@@ -67,9 +67,6 @@ class MeshWallGeometry {
   std::vector<Vec3> vertices_;
   std::vector<std::array<std::uint32_t, 3>> triangles_;
   TriangleGrid grid_;
-  // Per triangle, its bounding box (lo, hi): most triangles of the grid's cells around a sphere
-  // lie beyond its reach, and the box says so for less than the closest-point test costs.
-  std::vector<std::array<Vec3, 2>> triangle_box_;
   TriangleMeshTopology topology_;
   Vec3 bounding_centre_m_;
   double bounding_radius_m_ = 0.0;

@@ -19,7 +19,8 @@ class TriangleGrid {
                std::span<const std::array<std::uint32_t, 3>> triangles, double cell_size_m,
                double margin_m);
 
-  // Every triangle that may lie within radius_m of centre (a superset), each once, ascending.
+  // Every triangle that may lie within radius_m of centre (a superset: those whose bounding box
+  // is within reach), each once, ascending.
   // `out` is cleared first; it allocates only while growing past its capacity.
   void query(const Vec3& centre, double radius_m, std::vector<std::uint32_t>& out) const;
   std::size_t cell_count() const { return cells_begin_.empty() ? 0 : cells_begin_.size() - 1; }
@@ -31,6 +32,7 @@ class TriangleGrid {
   double cell_ = 1.0;
   std::array<long, 3> dims_{0, 0, 0};
   std::vector<std::uint32_t> cells_begin_, cell_triangles_;  // CSR over cells
+  std::vector<std::array<Vec3, 2>> triangle_box_;            // per triangle: lo, hi
 };
 
 }  // namespace plowshare::dem
