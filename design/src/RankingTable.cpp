@@ -1,6 +1,7 @@
 #include "design/RankingTable.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
@@ -40,6 +41,47 @@ std::string csv_field(const std::string& s) {
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
+}
+
+std::string one_decimal(double v) {
+  if (std::fabs(v) < 0.05) v = 0.0;  // no "-0.0"
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1) << v;
+  return s.str();
+}
+
+// Rows in ranking order, one column per patch label in the order the designs first name them.
+std::string patch_load_markdown(const std::vector<DesignResult>& results,
+                                const std::vector<RankedDesign>& ranked) {
+  std::vector<std::string> patches;
+  for (const auto& rd : ranked)
+    for (const auto& p : results[rd.result].patch_loads)
+      if (std::find(patches.begin(), patches.end(), p.patch) == patches.end()) patches.push_back(p.patch);
+  if (patches.empty()) return "";
+  std::ostringstream out;
+  out << "\n## Force on each patch\n\n"
+         "Mean force of the particles on each patch over the revolutions after the ramp, from the "
+         "force map in the blade's frame: its axial component (along the shaft; the left wing lies "
+         "towards -y, so a left patch that pushes powder outward reads +, a right one -) / its "
+         "magnitude, in N. A design without a patch shows a dash.\n\n| design |";
+  for (const auto& p : patches) out << ' ' << p << " |";
+  out << "\n|---|";
+  for (std::size_t k = 0; k < patches.size(); ++k) out << "---|";
+  out << '\n';
+  for (const auto& rd : ranked) {
+    const DesignResult& r = results[rd.result];
+    out << "| " << r.name << " |";
+    for (const auto& name : patches) {
+      const auto it = std::find_if(r.patch_loads.begin(), r.patch_loads.end(),
+                                   [&](const PatchLoad& p) { return p.patch == name; });
+      if (it == r.patch_loads.end())
+        out << " - |";
+      else
+        out << ' ' << one_decimal(it->axial_n) << " / " << one_decimal(it->magnitude_n) << " |";
+    }
+    out << '\n';
+  }
+  return out.str();
 }
 
 }  // namespace
@@ -158,6 +200,7 @@ std::string ranking_markdown(const std::vector<DesignResult>& results,
         << " | " << pm(r.loads.moment_per_area_n_m) << " | " << pm(r.loads.moment_per_width_n) << " | "
         << number(r.loads.peak_moment_nm) << " |\n";
   }
+  out << patch_load_markdown(results, ranked);
   return out.str();
 }
 

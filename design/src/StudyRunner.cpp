@@ -296,6 +296,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       r.axial_displacement_per_pass_m = sum / double(n);
     }
     if (record->dispersion) r.axial_dispersion_m2_s = record->dispersion->coefficient_m2_s;
+    for (const auto& p : record->patch_forces)
+      r.patch_loads.push_back({p.patch, p.mean_force_n.y, norm(p.mean_force_n)});
     out << "  run " << st.name << ": " << r.loads.revolutions.size() << " revolutions, moment max "
         << short_number(r.loads.moment_max_nm.mean) << " N m, lateral force at bottom "
         << short_number(r.loads.lateral_force_at_bottom_n.mean) << " N ("

@@ -63,6 +63,22 @@ TEST(RankingTable, ParetoThenSortThenPromotion) {
   const std::string md = ranking_markdown(results, ranked, goals, "quick");
   EXPECT_NE(md.find("| 1 | variant2 | yes |"), std::string::npos) << md;
   EXPECT_NE(md.find("89.7 +/- 8.97"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Force on each patch"), std::string::npos) << "no patch loads, no table";
+}
+
+TEST(RankingTable, PatchTableFollowsTheRankingAndMarksMissingPatches) {
+  std::vector<DesignResult> results = {result("original", 89.7, 387.3, 0.01748),
+                                       result("variant2", 94.9, 458.2, 0.02475)};
+  results[0].patch_loads = {{"left_face", 42.94, 130.0}, {"right_face", -42.3, 128.0}};
+  results[1].patch_loads = {{"lobe_left", 0.66, 1.1}, {"left_face", 43.9, 132.24}};
+  const std::vector<Objective> goals = {{"lateral_force_at_bottom_n", Goal::maximize}};
+  const auto ranked = rank_designs(results, goals, "lateral_force_at_bottom_n", 0,
+                                   "lateral_force_at_bottom_n");
+  const std::string md = ranking_markdown(results, ranked, goals, "patches");
+  // variant2 ranks first, so its labels come first; the union holds every label once.
+  EXPECT_NE(md.find("| design | lobe_left | left_face | right_face |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| variant2 | 0.7 / 1.1 | 43.9 / 132.2 | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| original | - | 42.9 / 130.0 | -42.3 / 128.0 |"), std::string::npos) << md;
 }
 
 TEST(RankingTable, EveryRankableMetricHasAValueOrAClearRefusal) {

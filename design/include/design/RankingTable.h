@@ -2,7 +2,8 @@
 // From per-design results to the study's ranking: Pareto ranks over the study's objectives,
 // order within a rank by the sort metric, the promoted winners, and the ranking.csv /
 // ranking.md texts (one row per design: its parameters, area, width, every metric as mean and
-// spread over revolutions, Pareto rank, promoted or not).
+// spread over revolutions, Pareto rank, promoted or not; ranking.md also says which patches
+// carry the load, so that a design's lateral force can be traced to its parts).
 #include <optional>
 #include <string>
 #include <utility>
@@ -13,6 +14,14 @@
 
 namespace plowshare::design {
 
+// The mean force of the particles on one patch label of the blade over the averaged
+// revolutions, from the force map (blade frame: y along the shaft).
+struct PatchLoad {
+  std::string patch;
+  double axial_n = 0.0;
+  double magnitude_n = 0.0;
+};
+
 struct DesignResult {
   std::string name;
   std::vector<std::pair<std::string, std::string>> parameters;  // shown in the table
@@ -21,6 +30,7 @@ struct DesignResult {
   PlowshareLoadSummary loads;
   std::optional<double> axial_displacement_per_pass_m;
   std::optional<double> axial_dispersion_m2_s;
+  std::vector<PatchLoad> patch_loads;  // in the mesh's label order; empty without labels
 };
 
 struct RankedDesign {
