@@ -51,6 +51,16 @@ TEST(StudyFile, ShippedStudiesParse) {
     EXPECT_EQ(f.designs.size(), 3u) << level;
     EXPECT_EQ(f.fidelity.revolutions_averaged, 8) << level;
   }
+  const StudyFile fine = read_study_file(studies / "fidelity" / "sweep-3mm.toml");
+  ASSERT_EQ(fine.designs.size(), 2u);
+  EXPECT_EQ(fine.designs.back().name, "variant2");
+  EXPECT_DOUBLE_EQ(fine.fidelity.particle_radius_m, 0.003);
+  EXPECT_EQ(fine.fidelity.revolutions_averaged, 4);
+  for (const char* fill : {"sweep-fill-0.18.toml", "sweep-fill-0.25.toml"}) {
+    const StudyFile f = read_study_file(studies / "fill" / fill);
+    EXPECT_EQ(f.designs.size(), 3u) << fill;
+    EXPECT_LT(f.cell.bulk_fill_fraction, 0.3) << fill;
+  }
 }
 
 TEST(StudyFile, PresetsOverridesAndGrids) {
