@@ -50,27 +50,38 @@ std::string one_decimal(double v) {
   return s.str();
 }
 
-// Rows in ranking order, one column per patch label in the order the designs first name them.
+// A label read from a mesh file may hold the table's separator.
+std::string table_cell(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+// Rows in ranking order; one column per patch label in the order of the study's designs, so
+// that the columns stay put when noise swaps two designs' ranks.
 std::string patch_load_markdown(const std::vector<DesignResult>& results,
                                 const std::vector<RankedDesign>& ranked) {
   std::vector<std::string> patches;
-  for (const auto& rd : ranked)
-    for (const auto& p : results[rd.result].patch_loads)
+  for (const auto& r : results)
+    for (const auto& p : r.patch_loads)
       if (std::find(patches.begin(), patches.end(), p.patch) == patches.end()) patches.push_back(p.patch);
   if (patches.empty()) return "";
   std::ostringstream out;
   out << "\n## Force on each patch\n\n"
-         "Mean force of the particles on each patch over the revolutions after the ramp, from the "
+         "Mean force of the particles on each patch over the averaged revolutions, from the "
          "force map in the blade's frame: its axial component (along the shaft; the left wing lies "
          "towards -y, so a left patch that pushes powder outward reads +, a right one -) / its "
          "magnitude, in N. A design without a patch shows a dash.\n\n| design |";
-  for (const auto& p : patches) out << ' ' << p << " |";
+  for (const auto& p : patches) out << ' ' << table_cell(p) << " |";
   out << "\n|---|";
   for (std::size_t k = 0; k < patches.size(); ++k) out << "---|";
   out << '\n';
   for (const auto& rd : ranked) {
     const DesignResult& r = results[rd.result];
-    out << "| " << r.name << " |";
+    out << "| " << table_cell(r.name) << " |";
     for (const auto& name : patches) {
       const auto it = std::find_if(r.patch_loads.begin(), r.patch_loads.end(),
                                    [&](const PatchLoad& p) { return p.patch == name; });

@@ -70,15 +70,20 @@ TEST(RankingTable, PatchTableFollowsTheRankingAndMarksMissingPatches) {
   std::vector<DesignResult> results = {result("original", 89.7, 387.3, 0.01748),
                                        result("variant2", 94.9, 458.2, 0.02475)};
   results[0].patch_loads = {{"left_face", 42.94, 130.0}, {"right_face", -42.3, 128.0}};
-  results[1].patch_loads = {{"lobe_left", 0.66, 1.1}, {"left_face", 43.9, 132.24}};
+  results[1].patch_loads = {{"lobe_left", 0.66, 1.1}, {"left_face", 43.9, 132.24}, {"a|b", -0.04, 0.5}};
   const std::vector<Objective> goals = {{"lateral_force_at_bottom_n", Goal::maximize}};
   const auto ranked = rank_designs(results, goals, "lateral_force_at_bottom_n", 0,
                                    "lateral_force_at_bottom_n");
   const std::string md = ranking_markdown(results, ranked, goals, "patches");
-  // variant2 ranks first, so its labels come first; the union holds every label once.
-  EXPECT_NE(md.find("| design | lobe_left | left_face | right_face |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| variant2 | 0.7 / 1.1 | 43.9 / 132.2 | - |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| original | - | 42.9 / 130.0 | -42.3 / 128.0 |"), std::string::npos) << md;
+  // Columns in the study's order of designs (original's labels first), each label once, a
+  // separator in a label escaped; rows in ranking order (variant2 first); a tiny negative
+  // value is no "-0.0".
+  EXPECT_NE(md.find("| design | left_face | right_face | lobe_left | a\\|b |"), std::string::npos) << md;
+  const auto v2 = md.find("| variant2 | 43.9 / 132.2 | - | 0.7 / 1.1 | 0.0 / 0.5 |");
+  const auto orig = md.find("| original | 42.9 / 130.0 | -42.3 / 128.0 | - | - |");
+  ASSERT_NE(v2, std::string::npos) << md;
+  ASSERT_NE(orig, std::string::npos) << md;
+  EXPECT_LT(v2, orig) << md;
 }
 
 TEST(RankingTable, EveryRankableMetricHasAValueOrAClearRefusal) {

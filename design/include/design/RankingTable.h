@@ -30,7 +30,8 @@ struct DesignResult {
   PlowshareLoadSummary loads;
   std::optional<double> axial_displacement_per_pass_m;
   std::optional<double> axial_dispersion_m2_s;
-  std::vector<PatchLoad> patch_loads;  // in the mesh's label order; empty without labels
+  // In the mesh's label order; an imported mesh without labels has one, "unlabelled".
+  std::vector<PatchLoad> patch_loads;
 };
 
 struct RankedDesign {
