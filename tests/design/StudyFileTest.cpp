@@ -56,6 +56,9 @@ TEST(StudyFile, ShippedStudiesParse) {
   EXPECT_EQ(fine.designs.back().name, "variant2");
   EXPECT_DOUBLE_EQ(fine.fidelity.particle_radius_m, 0.003);
   EXPECT_EQ(fine.fidelity.revolutions_averaged, 4);
+  const StudyFile lobes = read_study_file(studies / "v2-lobes" / "sweep.toml");
+  ASSERT_EQ(lobes.designs.size(), 9u);
+  EXPECT_DOUBLE_EQ(lobes.designs.back().parameters.rear_extension_m, 0.02);
   for (const char* fill : {"sweep-fill-0.18.toml", "sweep-fill-0.25.toml"}) {
     const StudyFile f = read_study_file(studies / "fill" / fill);
     EXPECT_EQ(f.designs.size(), 3u) << fill;
