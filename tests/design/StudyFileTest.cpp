@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "design/StudyFile.h"
 
@@ -59,10 +60,10 @@ TEST(StudyFile, ShippedStudiesParse) {
   const StudyFile lobes = read_study_file(studies / "v2-lobes" / "sweep.toml");
   ASSERT_EQ(lobes.designs.size(), 9u);
   EXPECT_DOUBLE_EQ(lobes.designs.back().parameters.rear_extension_m, 0.02);
-  for (const char* fill : {"sweep-fill-0.18.toml", "sweep-fill-0.25.toml"}) {
-    const StudyFile f = read_study_file(studies / "fill" / fill);
-    EXPECT_EQ(f.designs.size(), 3u) << fill;
-    EXPECT_LT(f.cell.bulk_fill_fraction, 0.3) << fill;
+  for (const auto& [file, fill] : {std::pair{"sweep-fill-0.18.toml", 0.18}, std::pair{"sweep-fill-0.25.toml", 0.25}}) {
+    const StudyFile f = read_study_file(studies / "fill" / file);
+    EXPECT_EQ(f.designs.size(), 3u) << file;
+    EXPECT_DOUBLE_EQ(f.cell.bulk_fill_fraction, fill) << file;
   }
 }
 
