@@ -13,7 +13,9 @@ namespace plowshare::dem {
 // fourth simultaneous wall contact is computed without history and counted.
 inline constexpr int kWallSlots = 3;
 
-struct WallContactSlot {
+// One cache line each (the vector's storage is aligned with the type): unaligned, every slot
+// straddled two lines, and a wall contact's slot is a miss more often than not.
+struct alignas(64) WallContactSlot {
   std::int32_t face = -1;  // global wall face index, -1 when free
   ContactState state;
 };
