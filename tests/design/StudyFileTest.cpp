@@ -53,7 +53,8 @@ TEST(StudyFile, ShippedStudiesParse) {
     EXPECT_EQ(f.fidelity.revolutions_averaged, 8) << level;
   }
   const StudyFile fine = read_study_file(studies / "fidelity" / "sweep-3mm.toml");
-  ASSERT_EQ(fine.designs.size(), 2u);
+  ASSERT_EQ(fine.designs.size(), 3u);
+  EXPECT_EQ(fine.designs[1].name, "variant1");
   EXPECT_EQ(fine.designs.back().name, "variant2");
   EXPECT_DOUBLE_EQ(fine.fidelity.particle_radius_m, 0.003);
   EXPECT_EQ(fine.fidelity.revolutions_averaged, 4);
