@@ -14,11 +14,14 @@ namespace plowshare::dem {
 inline constexpr int kWallSlots = 3;
 
 // One cache line each (the vector's storage is aligned with the type): unaligned, every slot
-// straddled two lines, and a wall contact's slot is a miss more often than not.
+// straddled two lines, and the first load from a touching wall's slot was the wall routine's
+// hottest spot in a profile of the box bench.
 struct alignas(64) WallContactSlot {
   std::int32_t face = -1;  // global wall face index, -1 when free
   ContactState state;
 };
+// Checkpoints write the slots as raw bytes: the alignment must not change their size.
+static_assert(sizeof(WallContactSlot) == 64);
 
 // A sphere can touch a mesh wall in several places (a concave corner of a blade); each contact
 // keeps its history in a slot matched, step to step, by the nearest contact point in the mesh's
