@@ -47,7 +47,8 @@ bool get(std::ifstream& in, std::vector<T>& v) {
 
 }  // namespace
 
-ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
+ErrorText write_checkpoint(Simulation& sim, const std::string& path,
+                           const std::vector<std::string>& observer_states) {
   sim.rebuild_now();
   const std::string tmp = path + ".tmp";
   {
@@ -95,6 +96,15 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
     put(out, b.member_count);
     // Appended after version 2's fields; a checkpoint without it restarts the ledger at zero.
     put(out, std::vector<EnergyLedger>{sim.energy_ledger()});
+    // Appended after the ledger: the triangle force sums, then the observers' states.
+    const std::size_t meshes = sim.settings().meshes.size();
+    put(out, std::vector<std::uint64_t>{meshes, sim.triangle_force_evaluations()});
+    for (std::size_t m = 0; m < meshes; ++m) {
+      put(out, sim.triangle_force_sum(m));
+      put(out, sim.triangle_torque_sum(m));
+    }
+    put(out, std::vector<std::uint64_t>{observer_states.size()});
+    for (const auto& state : observer_states) put(out, std::vector<char>(state.begin(), state.end()));
     out.flush();
     if (!out) return "error while writing checkpoint '" + tmp + "'";
   }
@@ -103,7 +113,8 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path) {
   return std::nullopt;
 }
 
-ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
+ErrorText read_checkpoint(const std::string& path, Simulation& sim,
+                          std::vector<std::string>* observer_states) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return "cannot open checkpoint '" + path + "'";
   char magic[sizeof kMagic] = {};
@@ -160,10 +171,33 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim) {
     return "checkpoint '" + path + "' is inconsistent";
   for (std::size_t k = 0; k < b.size(); ++k)
     if (b.template_index[k] >= sim.clump_templates().size()) return "checkpoint '" + path + "' is inconsistent";
+  // The trailing sections, each absent from older files; read before anything is restored, so
+  // that a refused file leaves the simulation as it was.
+  std::vector<EnergyLedger> ledger;
+  std::vector<std::uint64_t> sums_header, states;
+  const std::size_t meshes = sim.settings().meshes.size();
+  std::vector<std::vector<Vec3>> force(meshes), torque(meshes);
+  std::vector<std::string> observer_bytes;
+  if (get(in, ledger) && get(in, sums_header)) {
+    if (sums_header.size() != 2 || sums_header[0] != meshes) return "checkpoint '" + path + "' is inconsistent";
+    for (std::size_t m = 0; m < meshes; ++m) {
+      if (!get(in, force[m]) || !get(in, torque[m])) return "checkpoint '" + path + "' is truncated";
+      const std::size_t triangles = sim.settings().meshes[m].triangles.size();
+      if (force[m].size() != triangles || torque[m].size() != triangles)
+        return "checkpoint '" + path + "' is inconsistent (triangle counts of the meshes differ)";
+    }
+    if (!get(in, states) || states.size() != 1) return "checkpoint '" + path + "' is truncated";
+    for (std::uint64_t k = 0; k < states[0]; ++k) {
+      std::vector<char> bytes;
+      if (!get(in, bytes)) return "checkpoint '" + path + "' is truncated";
+      observer_bytes.emplace_back(bytes.begin(), bytes.end());
+    }
+  }
   sim.restore_state(std::move(p), step, std::move(contacts), std::move(b));
   sim.restore_mesh_motion(motions, mesh_loads);
-  std::vector<EnergyLedger> ledger;
-  if (get(in, ledger) && ledger.size() == 1) sim.restore_energy_ledger(ledger[0]);
+  if (ledger.size() == 1) sim.restore_energy_ledger(ledger[0]);
+  if (!sums_header.empty()) sim.restore_triangle_forces(std::move(force), std::move(torque), sums_header[1]);
+  if (observer_states) *observer_states = std::move(observer_bytes);
   return std::nullopt;
 }
 

@@ -43,6 +43,11 @@ Result<std::unique_ptr<Hdf5Output>> Hdf5Output::create(const Hdf5OutputSettings&
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const auto parent = std::filesystem::path(settings.path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
+  if (settings.continue_existing) {
+    out->file_ = H5Fopen(settings.path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (out->file_ < 0) return R::failure("cannot reopen HDF5 file '" + settings.path + "' to continue its run");
+    return R(std::move(out));
+  }
   out->file_ = H5Fcreate(settings.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (out->file_ < 0) return R::failure("cannot create HDF5 file '" + settings.path + "'");
   return R(std::move(out));
@@ -78,6 +83,10 @@ void Hdf5Output::add_series(const std::string& name, const std::string& unit, in
 }
 
 void Hdf5Output::on_start(const Simulation& sim) {
+  if (settings_.continue_existing) {
+    error_ = "'" + settings_.path + "' was reopened to continue a run, but the run starts afresh";
+    return;
+  }
   const hid_t ts = H5Gcreate2(file_, "/timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   H5Gclose(ts);
   const hid_t snaps = H5Gcreate2(file_, "/snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -260,12 +269,120 @@ void Hdf5Output::write_mesh_surfaces(const Simulation& sim) {
       write_string_attribute(g, "patch_names", names);
     }
     H5Gclose(g);
-    mesh_shapes_.push_back({ms.name, ms.vertices_m.size(), ms.triangles.size(), patches});
+    add_mesh_shape(sim, m);
     MapBase base{sim.triangle_force_sum(m), sim.triangle_torque_sum(m), sim.triangle_force_evaluations()};
     map_at_start_.push_back(base);
     map_at_snapshot_.push_back(std::move(base));
   }
   H5Gclose(root);
+}
+
+void Hdf5Output::add_mesh_shape(const Simulation& sim, std::size_t mesh) {
+  const MeshWallSettings& ms = sim.settings().meshes[mesh];
+  const bool patches = ms.face_patch.size() == ms.triangles.size() && !ms.triangles.empty();
+  mesh_shapes_.push_back({ms.name, ms.vertices_m.size(), ms.triangles.size(), patches});
+}
+
+void Hdf5Output::on_checkpoint(const Simulation&, StateWriter& out) {
+  flush_series();
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  out.put(std::string("hdf5-output-1"));
+  out.put(std::uint64_t(written_rows_));
+  out.put(std::uint64_t(series_.size()));
+  for (const auto& s : series_) {
+    out.put(s.name);
+    out.put(std::int64_t(s.columns));
+  }
+  out.put(std::uint64_t(snapshots_.size()));
+  for (const auto& r : snapshots_) {
+    out.put(r.group);
+    out.put(r.time_s);
+    out.put(std::uint64_t(r.count));
+  }
+  out.put(std::uint64_t(map_at_start_.size()));
+  for (const auto* bases : {&map_at_start_, &map_at_snapshot_}) {
+    for (const auto& b : *bases) {
+      out.put(b.force);
+      out.put(b.torque);
+      out.put(b.evaluations);
+    }
+  }
+  out.put(last_snapshot_step_);
+}
+
+ErrorText Hdf5Output::on_restart(const Simulation& sim, StateReader& in) {
+  if (!settings_.continue_existing) return "the HDF5 output was not opened to continue a run";
+  const std::string file = "'" + settings_.path + "'";
+  std::string layout;
+  std::uint64_t rows = 0, series = 0, snapshots = 0, meshes = 0;
+  if (!in.get(layout) || layout != "hdf5-output-1" || !in.get(rows) || !in.get(series))
+    return "the checkpoint holds no HDF5 output state";
+  for (std::uint64_t k = 0; k < series && in.ok(); ++k) {
+    Series s;
+    std::int64_t columns = 0;
+    in.get(s.name);
+    in.get(columns);
+    s.columns = int(columns);
+    const std::string path = "/timeseries/" + s.name;
+    s.id = H5Dopen2(file_, path.c_str(), H5P_DEFAULT);
+    if (s.id < 0) return file + " has no dataset " + path + " to continue";
+    const hid_t space = H5Dget_space(s.id);
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    H5Sclose(space);
+    series_.push_back(std::move(s));
+    if (dims[0] < rows)
+      return file + " holds " + std::to_string(dims[0]) + " rows of " + path + ", the checkpoint " +
+             std::to_string(rows);
+    const hsize_t cut[2] = {hsize_t(rows), hsize_t(columns)};
+    if (H5Dset_extent(series_.back().id, cut) < 0) return file + ": cannot cut " + path + " back to the checkpoint";
+  }
+  written_rows_ = rows;
+  in.get(snapshots);
+  for (std::uint64_t k = 0; k < snapshots && in.ok(); ++k) {
+    SnapshotRecord r;
+    std::uint64_t count = 0;
+    in.get(r.group);
+    in.get(r.time_s);
+    in.get(count);
+    r.count = count;
+    snapshots_.push_back(std::move(r));
+  }
+  in.get(meshes);
+  if (!in.ok() || meshes != sim.settings().meshes.size()) return "the checkpoint's HDF5 output state is damaged";
+  map_at_start_.resize(meshes);
+  map_at_snapshot_.resize(meshes);
+  for (auto* bases : {&map_at_start_, &map_at_snapshot_}) {
+    for (auto& b : *bases) {
+      in.get(b.force);
+      in.get(b.torque);
+      in.get(b.evaluations);
+    }
+  }
+  in.get(last_snapshot_step_);
+  if (!in.at_end()) return "the checkpoint's HDF5 output state is damaged";
+  for (std::size_t m = 0; m < meshes; ++m) add_mesh_shape(sim, m);
+  // What the interrupted run wrote after its checkpoint.
+  for (std::size_t k = snapshots_.size();; ++k) {
+    char name[64];
+    std::snprintf(name, sizeof name, "/snapshots/%06zu", k);
+    if (H5Lexists(file_, name, H5P_DEFAULT) <= 0) break;
+    H5Ldelete(file_, name, H5P_DEFAULT);
+  }
+  // The final state, and whatever a caller appended to the finished file (its own groups).
+  std::vector<std::string> later;
+  H5G_info_t root{};
+  H5Gget_info_by_name(file_, "/", &root, H5P_DEFAULT);
+  for (hsize_t k = 0; k < root.nlinks; ++k) {
+    char name[256] = {};
+    H5Lget_name_by_idx(file_, "/", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
+    const std::string n = name;
+    if (n != "timeseries" && n != "snapshots" && n != "meshes" && n != "clump_templates") later.push_back("/" + n);
+  }
+  for (const auto& n : later) H5Ldelete(file_, n.c_str(), H5P_DEFAULT);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  write_xdmf();
+  return std::nullopt;
 }
 
 void Hdf5Output::write_force_maps(const Simulation& sim, std::int64_t group, bool whole_run) {

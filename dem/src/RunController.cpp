@@ -23,6 +23,15 @@ std::uint64_t RunController::step_count_to(const RunSchedule& schedule, const Si
   return std::uint64_t(std::llround((schedule.end_time_s - sim.settings().start_time_s) / sim.time_step_s()));
 }
 
+ErrorText RunController::continue_from(const std::string& checkpoint_path, Simulation& sim) {
+  std::vector<std::string> states;
+  if (auto e = read_checkpoint(checkpoint_path, sim, &states)) return e;
+  continuing_ = true;
+  observer_states_ = std::move(states);
+  continued_from_ = checkpoint_path;
+  return std::nullopt;
+}
+
 ErrorText RunController::run(Simulation& sim) {
   const double dt = sim.time_step_s();
   auto every = [dt](double interval) -> std::uint64_t {
@@ -33,8 +42,23 @@ ErrorText RunController::run(Simulation& sim) {
   const std::uint64_t checkpoint = every(schedule_.checkpoint_every_s);
   const std::uint64_t last = step_count_to(schedule_, sim);
   // A short first step makes forces, contacts and loads of the initial state available.
-  for (auto* o : observers_) o->on_start(sim);
+  if (continuing_) {
+    if (observer_states_.size() != observers_.size())
+      return "checkpoint '" + continued_from_ + "' holds the states of " + std::to_string(observer_states_.size()) +
+             " observers, this run has " + std::to_string(observers_.size());
+    for (std::size_t k = 0; k < observers_.size(); ++k) {
+      StateReader in(observer_states_[k]);
+      if (auto e = observers_[k]->on_restart(sim, in)) return "checkpoint '" + continued_from_ + "': " + *e;
+    }
+    continuing_ = false;
+    observer_states_.clear();
+  } else {
+    for (auto* o : observers_) o->on_start(sim);
+  }
   const bool fresh = sim.step_count() == 0;
+  // The step its next checkpoint fell due (0: none due). Right after a checkpoint none is due,
+  // so a run continued from one goes on as the run that wrote it.
+  std::uint64_t checkpoint_due_since = 0;
   while (sim.step_count() < last) {
     sim.step();
     for (const auto& inflow : inflows_) inflow.apply(sim);
@@ -44,8 +68,18 @@ ErrorText RunController::run(Simulation& sim) {
       for (auto* o : observers_) o->on_sample(sim);
     if (snapshot && k % snapshot == 0)
       for (auto* o : observers_) o->on_snapshot(sim);
-    if (checkpoint && k % checkpoint == 0 && k < last)
-      if (auto e = write_checkpoint(sim, schedule_.checkpoint_path)) return e;
+    if (checkpoint && k % checkpoint == 0 && checkpoint_due_since == 0) checkpoint_due_since = k;
+    if (checkpoint_due_since > 0 && k < last &&
+        (sim.list_built_at_this_step() || k - checkpoint_due_since >= checkpoint)) {
+      checkpoint_due_since = 0;
+      std::vector<std::string> states;
+      for (auto* o : observers_) {
+        StateWriter w;
+        o->on_checkpoint(sim, w);
+        states.push_back(w.bytes());
+      }
+      if (auto e = write_checkpoint(sim, schedule_.checkpoint_path, states)) return e;
+    }
   }
   for (auto* o : observers_) o->on_finish(sim);
   return std::nullopt;

@@ -276,6 +276,13 @@ void Simulation::reset_triangle_forces() {
   triangle_force_evaluations_ = 0;
 }
 
+void Simulation::restore_triangle_forces(std::vector<std::vector<Vec3>> force,
+                                         std::vector<std::vector<Vec3>> torque, std::uint64_t evaluations) {
+  triangle_force_sum_ = std::move(force);
+  triangle_torque_sum_ = std::move(torque);
+  triangle_force_evaluations_ = evaluations;
+}
+
 double Simulation::wall_angle_rad(std::size_t wall) const {
   const auto& r = settings_.walls.at(wall).rotation;
   return r ? r->angle_rad(time_s()) : 0.0;
@@ -336,6 +343,7 @@ void Simulation::rebuild() {
   spill_torque_.assign(spill_begin_[t_count], {});
   rebuild_requested_ = false;
   ++rebuilds_;
+  rebuilt_at_step_ = step_count_;
 }
 
 // Threads take consecutive particle ranges of about equal estimated work, so that they reach

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dem/Result.h"
 #include "dem/Simulation.h"
@@ -15,7 +16,14 @@ namespace plowshare::dem {
 // Writing re-sorts and rebuilds the neighbour list first (Simulation::rebuild_now) and reading
 // rebuilds, so a restarted run continues bitwise identically to the run that wrote the file.
 // The file is written beside its target and renamed, so a crash never leaves half a file.
-ErrorText write_checkpoint(Simulation& sim, const std::string& path);
-ErrorText read_checkpoint(const std::string& path, Simulation& sim);
+//
+// The per-triangle force sums of the mesh walls and the observers' states (opaque bytes, in
+// observer order: RunController's) travel in the same file, so that what the observers measured
+// and the engine's state always belong to the same step. A file from before they were added
+// reads with the sums at zero and no observer states.
+ErrorText write_checkpoint(Simulation& sim, const std::string& path,
+                           const std::vector<std::string>& observer_states = {});
+ErrorText read_checkpoint(const std::string& path, Simulation& sim,
+                          std::vector<std::string>* observer_states = nullptr);
 
 }  // namespace plowshare::dem

@@ -14,6 +14,9 @@ namespace plowshare::dem {
 struct Hdf5OutputSettings {
   std::string path;                 // results .h5; the XDMF file goes beside it (.xdmf)
   unsigned flush_every_samples = 50; // time-series rows are buffered this many samples
+  // Reopen the file of a run continued from a checkpoint instead of creating it: on_restart
+  // cuts it back to the rows and snapshots it held at the checkpoint.
+  bool continue_existing = false;
 };
 
 // Writes the layout of docs/dem-output.md: /timeseries/* (one row per sample, unit attributes),
@@ -21,7 +24,10 @@ struct Hdf5OutputSettings {
 // since the previous snapshot), /final/* (always written on finish; its force maps are means over
 // the whole run) and /meshes/<name>/* (the surfaces the force maps are drawn on).
 // The file is flushed at every snapshot and every flush_every_samples samples, so an
-// interrupted run leaves a readable file up to the last flush.
+// interrupted run leaves a readable file up to the last flush. At a checkpoint it flushes and
+// keeps its row and snapshot counts and force-map bases, so that a run continued from the
+// checkpoint (continue_existing) goes on in the same file as if it had never stopped; what
+// the file got after the checkpoint is cut off (the space of cut snapshots is not reclaimed).
 class Hdf5Output : public Observer {
  public:
   static Result<std::unique_ptr<Hdf5Output>> create(const Hdf5OutputSettings& settings);
@@ -31,6 +37,8 @@ class Hdf5Output : public Observer {
   void on_sample(const Simulation& sim) override;
   void on_snapshot(const Simulation& sim) override;
   void on_finish(const Simulation& sim) override;
+  void on_checkpoint(const Simulation& sim, StateWriter& out) override;
+  ErrorText on_restart(const Simulation& sim, StateReader& in) override;
   const std::string& error() const { return error_; }
 
  private:
@@ -43,6 +51,7 @@ class Hdf5Output : public Observer {
     std::vector<double> buffer;
   };
   void add_series(const std::string& name, const std::string& unit, int columns);
+  void add_mesh_shape(const Simulation& sim, std::size_t mesh);
   void flush_series();
   void write_state(const Simulation& sim, const std::string& group);
   void write_xdmf() const;

@@ -1,5 +1,8 @@
 #pragma once
 
+#include "dem/Result.h"
+#include "dem/StateBytes.h"
+
 namespace plowshare::dem {
 
 class Simulation;
@@ -15,6 +18,15 @@ class Observer {
   virtual void on_sample(const Simulation&) {}
   virtual void on_snapshot(const Simulation&) {}
   virtual void on_finish(const Simulation&) {}
+  // Checkpoints (RunController's cadence): what the observer has measured so far goes into the
+  // same file as the engine's state, after every other call of that step. A run continued from
+  // the checkpoint calls on_restart with those bytes instead of on_start; an error there stops
+  // the run before its first step. An observer without state of its own starts afresh.
+  virtual void on_checkpoint(const Simulation&, StateWriter&) {}
+  virtual ErrorText on_restart(const Simulation& sim, StateReader&) {
+    on_start(sim);
+    return std::nullopt;
+  }
 };
 
 }  // namespace plowshare::dem

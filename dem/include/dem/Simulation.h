@@ -97,6 +97,10 @@ class Simulation {
   const std::vector<Vec3>& triangle_torque_sum(std::size_t mesh) const { return triangle_torque_sum_.at(mesh); }
   std::uint64_t triangle_force_evaluations() const { return triangle_force_evaluations_; }
   void reset_triangle_forces();
+  // Checkpoint support: the running sums, so that force maps and the observers' differences of
+  // them continue across a restart (one force and one torque vector per mesh).
+  void restore_triangle_forces(std::vector<std::vector<Vec3>> force, std::vector<std::vector<Vec3>> torque,
+                               std::uint64_t evaluations);
   double mesh_angle_rad(std::size_t mesh) const;
   // The mesh's phase motion, or null when it has none (fixed, or the closed-form rotation).
   const RigidMotion* mesh_motion(std::size_t mesh) const;
@@ -113,6 +117,10 @@ class Simulation {
   std::size_t particle_contacts() const { return particle_contacts_; }
   std::size_t wall_contacts() const { return wall_contacts_; }
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
+  // True when the neighbour list was rebuilt during the last step, from the positions the
+  // particles still have: a rebuild now (rebuild_now, as a checkpoint does) would give the same
+  // order and list, so a checkpoint written now leaves the run's bits as they were.
+  bool list_built_at_this_step() const { return rebuilt_at_step_ == step_count_ && step_count_ > 0; }
   std::size_t pair_count() const { return neighbors_.pair_count(); }
   std::size_t wall_slot_overflows() const { return wall_slot_overflows_; }
   EnergyReport energies() const;
@@ -287,6 +295,7 @@ class Simulation {
   std::size_t particle_contacts_ = 0;
   std::size_t wall_contacts_ = 0;
   std::size_t rebuilds_ = 0;
+  std::uint64_t rebuilt_at_step_ = 0;
   std::size_t wall_slot_overflows_ = 0;
 };
 
