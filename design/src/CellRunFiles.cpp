@@ -121,6 +121,7 @@ void write_run_record(const fs::path& path, const std::string& input_hash, const
             {"wall_s", r.wall_s},
             {"particle_steps_per_s", r.particle_steps_per_s},
             {"warnings", r.warnings},
+            {"continued_at_s", r.continued_at_s},
             {"history_columns",
              {"time_s", "rod_angle_rad", "moment_nm", "net_axial_force_n", "left_wing_axial_force_n",
               "right_wing_axial_force_n"}},
@@ -151,6 +152,7 @@ std::optional<CellRunRecord> read_run_record(const fs::path& path, const std::st
     r.wall_s = j.at("wall_s").get<double>();
     r.particle_steps_per_s = j.at("particle_steps_per_s").get<double>();
     r.warnings = j.at("warnings").get<std::vector<std::string>>();
+    r.continued_at_s = j.value("continued_at_s", std::vector<double>{});
     for (const auto& row : j.at("history")) {
       r.history.push_back({row.at(0).get<double>(), row.at(1).get<double>(), row.at(2).get<double>(),
                            row.at(3).get<double>(), row.at(4).get<double>(), row.at(5).get<double>()});

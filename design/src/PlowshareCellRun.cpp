@@ -59,6 +59,73 @@ class CellMeasurement : public dem::Observer {
     started_ = last_report_ = std::chrono::steady_clock::now();
   }
 
+  // Everything measured so far, behind the run's tag (the study's input hash), so that a
+  // checkpoint of other inputs is never continued.
+  void on_checkpoint(const dem::Simulation&, dem::StateWriter& out) override {
+    out.put(std::string("cell-measurement-1"));
+    out.put(rs_.run_tag);
+    out.put(wall_before_ + wall_s());
+    out.put(rec_.continued_at_s);
+    out.put(rec_.history);
+    out.put(rec_.passes);
+    for (double v : {moment_sum_, axial_force_sum_, angle_sum_, time_sum_, left_before_, right_before_}) out.put(v);
+    out.put(interval_steps_);
+    out.put(evaluations_before_);
+    out.put(std::uint8_t(window_open_));
+    out.put(std::uint8_t(window_closed_));
+    out.put(last_tops_);
+    out.put(pass_start_);
+    out.put(engaged_);
+    out.put(std::uint64_t(axial_snapshots_.size()));
+    for (const auto& a : axial_snapshots_) {
+      out.put(a.time_s);
+      out.put(a.axial_m);
+    }
+    out.put(window_start_sums_);
+    out.put(window_end_sums_);
+    out.put(window_start_evaluations_);
+    out.put(window_end_evaluations_);
+  }
+
+  dem::ErrorText on_restart(const dem::Simulation& sim, dem::StateReader& in) override {
+    std::string layout, tag;
+    if (!in.get(layout) || layout != "cell-measurement-1") return "the checkpoint holds no cell measurement";
+    if (!in.get(tag) || tag != rs_.run_tag)
+      return "the checkpoint belongs to other inputs (run tag " + tag + ", this run " + rs_.run_tag + ")";
+    std::uint8_t open = 0, closed = 0;
+    std::uint64_t snapshots = 0;
+    in.get(wall_before_);
+    in.get(rec_.continued_at_s);
+    in.get(rec_.history);
+    in.get(rec_.passes);
+    for (double* v : {&moment_sum_, &axial_force_sum_, &angle_sum_, &time_sum_, &left_before_, &right_before_}) in.get(*v);
+    in.get(interval_steps_);
+    in.get(evaluations_before_);
+    in.get(open);
+    in.get(closed);
+    in.get(last_tops_);
+    in.get(pass_start_);
+    in.get(engaged_);
+    in.get(snapshots);
+    for (std::uint64_t k = 0; k < snapshots && in.ok(); ++k) {
+      AxialSnapshot a;
+      in.get(a.time_s);
+      in.get(a.axial_m);
+      axial_snapshots_.push_back(std::move(a));
+    }
+    in.get(window_start_sums_);
+    in.get(window_end_sums_);
+    in.get(window_start_evaluations_);
+    in.get(window_end_evaluations_);
+    if (!in.at_end()) return "the checkpoint's cell measurement is damaged";
+    window_open_ = open != 0;
+    window_closed_ = closed != 0;
+    rec_.continued_at_s.push_back(sim.time_s());
+    steps_at_start_ = sim.step_count();
+    started_ = last_report_ = std::chrono::steady_clock::now();
+    return std::nullopt;
+  }
+
   void on_step(const dem::Simulation& sim) override {
     const std::size_t plow = cell_.plowshare_mesh;
     const dem::WallLoad& load = sim.mesh_loads()[plow];
@@ -92,7 +159,10 @@ class CellMeasurement : public dem::Observer {
     return mean;
   }
   const std::vector<AxialSnapshot>& axial_snapshots() const { return axial_snapshots_; }
+  // Compute time of this process's part of the run.
   double wall_s() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count(); }
+  // Of the whole run, the parts before the checkpoint it continued from included.
+  double total_wall_s() const { return wall_before_ + wall_s(); }
 
  private:
   void close_interval(const dem::Simulation& sim) {
@@ -150,13 +220,13 @@ class CellMeasurement : public dem::Observer {
     if (!last && std::chrono::duration<double>(now - last_report_).count() < rs_.progress_every_wall_s) return;
     last_report_ = now;
     const double wall = std::chrono::duration<double>(now - started_).count();
-    const double step = double(sim.step_count());
+    const double done = double(sim.step_count() - steps_at_start_);  // by this process
     CellProgress p;
     p.simulated_time_s = sim.time_s();
     p.end_time_s = rs_.end_time_s;
     p.particles = sim.particles().size();
-    p.particle_steps_per_s = wall > 0.0 ? step * double(p.particles) / wall : 0.0;
-    p.seconds_left = wall / step * (double(total_steps_) - step);
+    p.particle_steps_per_s = wall > 0.0 ? done * double(p.particles) / wall : 0.0;
+    p.seconds_left = done > 0.0 ? wall / done * (double(total_steps_) - double(sim.step_count())) : 0.0;
     rs_.progress(p);
   }
 
@@ -178,11 +248,17 @@ class CellMeasurement : public dem::Observer {
   std::vector<Vec3> window_start_sums_, window_end_sums_;
   std::uint64_t window_start_evaluations_ = 0, window_end_evaluations_ = 0;
   std::chrono::steady_clock::time_point started_, last_report_;
+  std::uint64_t steps_at_start_ = 0;
+  double wall_before_ = 0.0;
 };
 
-}  // namespace
+// A checkpoint that cannot be continued: the run starts again instead.
+struct ContinuationRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
-CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSettings& rs) {
+
+CellRunRecord run_cell(const PlowshareCell& cell, const CellRunSettings& rs, bool continuing) {
   auto created = dem::Simulation::create(cell.settings);
   if (!created) throw std::runtime_error("the engine refused the cell: " + created.error());
   dem::Simulation sim = std::move(created).value();
@@ -195,23 +271,41 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
   schedule.end_time_s = rs.end_time_s;
   schedule.sample_every_s = rs.output_interval_s;
   schedule.snapshot_every_s = rs.snapshot_interval_s;
+  if (!rs.checkpoint_path.empty()) {
+    schedule.checkpoint_every_s = rs.checkpoint_every_s;
+    schedule.checkpoint_path = rs.checkpoint_path.string();
+  }
   auto controller = dem::RunController::create(schedule);
   if (!controller) throw std::runtime_error("the cell's run schedule: " + controller.error());
   const double dt = sim.time_step_s();
   const auto sample_steps = std::max<std::uint64_t>(1, std::llround(rs.output_interval_s / dt));
-  CellMeasurement measurement(cell, rs, sample_steps, dem::RunController::step_count_to(schedule, sim), rec);
+  const std::uint64_t total_steps = dem::RunController::step_count_to(schedule, sim);
+  CellMeasurement measurement(cell, rs, sample_steps, total_steps, rec);
   std::unique_ptr<dem::Hdf5Output> output;
   if (!rs.h5_path.empty()) {
-    auto made = dem::Hdf5Output::create({rs.h5_path.string(), 50});
-    if (!made) throw std::runtime_error(made.error());
+    dem::Hdf5OutputSettings hs{rs.h5_path.string(), 50};
+    hs.continue_existing = continuing;
+    auto made = dem::Hdf5Output::create(hs);
+    if (!made) {
+      if (continuing) throw ContinuationRefused(made.error());
+      throw std::runtime_error(made.error());
+    }
     output = std::move(made).value();
     controller.value().add_observer(output.get());
   }
   controller.value().add_observer(&measurement);
-  if (auto e = controller.value().run(sim)) throw std::runtime_error(*e);
+  if (continuing) {
+    if (auto e = controller.value().continue_from(rs.checkpoint_path.string(), sim)) throw ContinuationRefused(*e);
+  }
+  const std::uint64_t first_step = sim.step_count();
+  if (auto e = controller.value().run(sim)) {
+    // Before its first step, the run failed to take up the checkpoint's observer states.
+    if (continuing && sim.step_count() == first_step && first_step < total_steps) throw ContinuationRefused(*e);
+    throw std::runtime_error(*e);
+  }
   if (output && !output->error().empty()) throw std::runtime_error(output->error());
   rec.steps = sim.step_count();
-  rec.wall_s = measurement.wall_s();
+  rec.wall_s = measurement.total_wall_s();
   rec.particle_steps_per_s = rec.wall_s > 0.0 ? double(rec.steps) * double(rec.particles) / rec.wall_s : 0.0;
 
   rec.mean_triangle_force_n = measurement.mean_triangle_force(sim);
@@ -235,6 +329,25 @@ CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSetting
   } catch (const std::invalid_argument& e) {
     rec.dispersion_note = e.what();
   }
+  return rec;
+}
+
+}  // namespace
+
+CellRunRecord run_plowshare_cell(const PlowshareCell& cell, const CellRunSettings& rs) {
+  namespace fs = std::filesystem;
+  std::string refused;
+  if (!rs.checkpoint_path.empty() && fs::exists(rs.checkpoint_path) && (rs.h5_path.empty() || fs::exists(rs.h5_path))) {
+    try {
+      return run_cell(cell, rs, true);
+    } catch (const ContinuationRefused& e) {
+      refused = e.what();
+    }
+  }
+  std::error_code ignored;
+  if (!rs.checkpoint_path.empty()) fs::remove(rs.checkpoint_path, ignored);  // a stale one must not be taken up later
+  CellRunRecord rec = run_cell(cell, rs, false);
+  if (!refused.empty()) rec.warnings.push_back("the checkpoint could not be continued (" + refused + "): the run started again");
   return rec;
 }
 

@@ -226,7 +226,7 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
   }
   if (auto f = top.table("fidelity")) {
     f->allow_only({"particle_radius_m", "duration_s", "revolutions_averaged", "output_interval_s",
-                   "snapshot_interval_s"});
+                   "snapshot_interval_s", "checkpoint_interval_s"});
     auto& fid = study.fidelity;
     fid.particle_radius_m = f->number_or("particle_radius_m", fid.particle_radius_m);
     if (!(fid.particle_radius_m >= 1e-4 && fid.particle_radius_m <= 0.02)) {
@@ -240,6 +240,8 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     fid.snapshot_interval_s = f->number_or("snapshot_interval_s", fid.snapshot_interval_s);
     if (fid.output_interval_s <= 0.0) f->fail("output_interval_s", "must be > 0");
     if (fid.snapshot_interval_s <= 0.0) f->fail("snapshot_interval_s", "must be > 0");
+    fid.checkpoint_interval_s = f->number_or("checkpoint_interval_s", fid.checkpoint_interval_s);
+    if (!(fid.checkpoint_interval_s >= 0.0)) f->fail("checkpoint_interval_s", "must be >= 0 (0: no checkpoints)");
   }
   const double ramp_s = study.cell.shaft_speed_rad_s / study.cell.shaft_acceleration_rad_s2;
   const double needed = minimum_cell_duration_s(study.cell, study.fidelity.revolutions_averaged,

@@ -189,7 +189,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         {"duration_s", study.fidelity.duration_s},
         {"revolutions_averaged", study.fidelity.revolutions_averaged},
         {"output_interval_s", study.fidelity.output_interval_s},
-        {"snapshot_interval_s", study.fidelity.snapshot_interval_s}}},
+        {"snapshot_interval_s", study.fidelity.snapshot_interval_s},
+        {"checkpoint_interval_s", study.fidelity.checkpoint_interval_s}}},
       {"ranking", {{"objectives", objectives}, {"sort_by", study.sort_by}}},
       {"promotion", {{"count", study.promotion.count}, {"criterion", study.promotion.criterion}}},
   };
@@ -219,8 +220,12 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   // Stage 2: one cell run per design, reused when its inputs are unchanged.
   const fs::path runs = dir / "runs";
   const fs::path inflight = runs / ".inflight";
-  fs::create_directories(runs);
-  fs::remove_all(inflight);  // a run interrupted earlier is done again from its start
+  fs::create_directories(inflight);
+  // The run in flight when a study was interrupted is continued from its checkpoint (when its
+  // inputs are unchanged); whatever else the folder holds is cleared once the runs are done.
+  auto clear_in_flight = [&](const std::string& name) {
+    for (const char* ext : {".h5", ".xdmf", ".forcemap.xdmf", ".checkpoint"}) fs::remove(inflight / (name + ext));
+  };
   std::vector<DesignResult> results;
   json designs = json::array();
   json run_timings = json::object();
@@ -253,7 +258,11 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       out << "  run " << st.name << ": " << cell.grains
           << (cell.settings.clumps.empty() ? " particles (" : " clumps (")
           << short_number(cell.fill_mass_kg) << " kg), until t = " << study.fidelity.duration_s << " s\n";
-      fs::create_directories(inflight);
+      if (options.rerun) clear_in_flight(st.name);
+      const fs::path checkpoint = inflight / (st.name + ".checkpoint");
+      if (fs::exists(checkpoint))
+        out << "    a checkpoint of an interrupted run is in runs/.inflight: continuing from it if its inputs are "
+               "unchanged\n";
       CellRunSettings rs;
       rs.end_time_s = study.fidelity.duration_s;
       rs.output_interval_s = study.fidelity.output_interval_s;
@@ -261,6 +270,9 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       rs.h5_path = inflight / (st.name + ".h5");
       rs.progress_every_wall_s = options.progress_every_wall_s;
       rs.revolutions = study.fidelity.revolutions_averaged;
+      rs.checkpoint_path = checkpoint;
+      rs.checkpoint_every_s = study.fidelity.checkpoint_interval_s;
+      rs.run_tag = hash;
       const std::string name = st.name;
       rs.progress = [&out, name](const CellProgress& p) {
         out << "    " << name << ": t " << short_number(p.simulated_time_s, "%.2f") << " / "
@@ -277,11 +289,14 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         fs::remove(record_path);
         move_into_place(inflight, runs, st.name);
         write_run_record(record_path, hash, *record);
+        clear_in_flight(st.name);
       } catch (const std::exception& e) {
         err << "design-study: design " << st.name << ": the run failed: " << e.what() << '\n';
         return 1;
       }
       for (const auto& w : record->warnings) out << "    warning: " << w << '\n';
+      for (double t : record->continued_at_s)
+        out << "    continued from its checkpoint at t = " << short_number(t, "%.3f") << " s\n";
     }
     DesignResult r;
     r.name = st.name;
@@ -322,6 +337,7 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
                               {"steps", record->steps},
                               {"wall_s", record->wall_s},
                               {"particle_steps_per_s", record->particle_steps_per_s},
+                              {"continued_at_s", record->continued_at_s},
                               {"wing_basis", cell.wings.basis},
                               {"patch_forces", patches},
                               {"metrics", summary_json(r)}};
@@ -330,6 +346,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     designs.push_back(st.entry);
     results.push_back(std::move(r));
   }
+
+  for (const auto& stray : fs::directory_iterator(inflight)) fs::remove_all(stray.path());
 
   // Stage 3: ranking and promotion.
   std::vector<RankedDesign> ranked;

@@ -10,6 +10,11 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "design/StudyRunner.h"
 #include "geometry/MeshIO.h"
@@ -154,6 +159,58 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
   std::ostringstream rehashed;
   ASSERT_EQ(run_study(dir / "study.toml", {}, rehashed, err), 0) << err.str();
   EXPECT_EQ(count_of(rehashed.str(), ": reused"), 0u) << rehashed.str();
+}
+
+// kill -9 in the middle of a run: started again, the study continues that run from its last
+// checkpoint and ends with the table of a study that never stopped.
+TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
+  const fs::path dir = fs::temp_directory_path() / "plowshare-study-killed";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "whole");
+  fs::create_directories(dir / "killed");
+  std::string study = replaced(kTinyStudy, "[[design]]\npreset = \"variant2\"\n", "");
+  study = replaced(study, "snapshot_interval_s = 0.02\n", "snapshot_interval_s = 0.02\ncheckpoint_interval_s = 0.1\n");
+  std::ofstream(dir / "whole" / "study.toml") << study;
+  std::ofstream(dir / "killed" / "study.toml") << study;
+  std::ostringstream out, err;
+  ASSERT_EQ(run_study(dir / "whole" / "study.toml", {}, out, err), 0) << err.str();
+
+  const fs::path checkpoint = dir / "killed" / "results" / "runs" / ".inflight" / "original.checkpoint";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::ostringstream o, e;
+    _exit(run_study(dir / "killed" / "study.toml", {}, o, e));
+  }
+  // Killed as soon as its first checkpoint (t = 0.1 s, of 0.65 s) is on disk.
+  bool killed = false;
+  for (int waited_ms = 0; waited_ms < 120000; ++waited_ms) {
+    if (fs::exists(checkpoint)) {
+      kill(child, SIGKILL);
+      killed = true;
+      break;
+    }
+    if (waitpid(child, nullptr, WNOHANG) == child) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!killed) kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  ASSERT_TRUE(killed) << "the study ended or hung before its first checkpoint";
+  EXPECT_FALSE(fs::exists(dir / "killed" / "results" / "runs" / "original.json"));
+
+  std::ostringstream again;
+  ASSERT_EQ(run_study(dir / "killed" / "study.toml", {}, again, err), 0) << err.str();
+  // A kill in the middle of an HDF5 flush can leave a file that does not reopen: then the run
+  // starts again and says so. Either way the table is that of the study that never stopped.
+  const bool continued = again.str().find("continued from its checkpoint at t = ") != std::string::npos;
+  const bool restarted = again.str().find("the checkpoint could not be continued") != std::string::npos;
+  EXPECT_TRUE(continued != restarted) << again.str();
+  EXPECT_NE(again.str().find("a checkpoint of an interrupted run is in runs/.inflight"), std::string::npos);
+  EXPECT_EQ(read_file(dir / "killed" / "results" / "ranking.csv"), read_file(dir / "whole" / "results" / "ranking.csv"));
+  EXPECT_TRUE(fs::is_empty(dir / "killed" / "results" / "runs" / ".inflight"));
+  std::ifstream in(dir / "killed" / "results" / "study.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["designs"][0]["simulation"]["continued_at_s"].size(), continued ? 1u : 0u);
 }
 
 TEST(StudyRunner, CornStarchClumpsRunInTheCell) {

@@ -35,6 +35,16 @@ struct CellRunSettings {
   double progress_every_wall_s = 10.0;
   // Passes, snapshots and the force map stop after this many revolutions (0: to the end).
   int revolutions = 0;
+  // Checkpoints every checkpoint_every_s simulated seconds (0: none) hold the engine's state
+  // and everything measured so far. When the file exists beside an HDF5 file (h5_path) and
+  // carries the same run_tag, the run continues from it instead of starting again; one that
+  // cannot be continued (another tag, another set-up, a damaged file) is started again, with
+  // a warning saying why. Checkpoints leave the run's bits alone (RunController writes them at
+  // steps that rebuilt the neighbour list), and a continued run is bitwise identical to an
+  // uninterrupted one with the same threads, with or without checkpoints.
+  std::filesystem::path checkpoint_path;
+  double checkpoint_every_s = 0.0;
+  std::string run_tag;
 };
 
 struct PatchForce {
@@ -56,6 +66,8 @@ struct CellRunRecord {
   double wall_s = 0.0;
   double particle_steps_per_s = 0.0;
   std::vector<std::string> warnings;
+  // Simulated times at which the run continued from a checkpoint (empty: it ran in one go).
+  std::vector<double> continued_at_s;
 };
 
 // Throws std::runtime_error when the engine refuses the cell or the run produces a

@@ -52,6 +52,9 @@ struct FidelitySettings {
   int revolutions_averaged = 3;
   double output_interval_s = 0.001;
   double snapshot_interval_s = 0.05;
+  // Simulated seconds between checkpoints of the run in flight (0: none); a study started again
+  // continues an interrupted run from its last one.
+  double checkpoint_interval_s = 0.25;
 };
 
 struct PromotionSettings {

@@ -3,8 +3,9 @@
 // build and check every design (designs/<name>.stl and .ply), run each in the single-plowshare
 // cell (runs/<name>.h5, .json), rank them (ranking.md, ranking.csv), list the promoted
 // winners (the full-mixer stage is reported as pending until it exists) and write study.json.
-// A finished run whose inputs are unchanged is reused; a run interrupted in flight is done
-// again from its start, and nothing written before it is lost.
+// A finished run whose inputs are unchanged is reused; a run interrupted in flight continues
+// from its last checkpoint (fidelity.checkpoint_interval_s) when its inputs are unchanged, and
+// nothing written before it is lost.
 #include <filesystem>
 #include <ostream>
 
