@@ -40,7 +40,12 @@ template <typename T>
 bool get(std::ifstream& in, std::vector<T>& v) {
   std::uint64_t n = 0;
   if (!in.read(reinterpret_cast<char*>(&n), sizeof n)) return false;
-  if (n > (std::uint64_t(1) << 36)) return false;
+  // A damaged length must not ask for more memory than the file has bytes left.
+  const std::streampos at = in.tellg();
+  in.seekg(0, std::ios::end);
+  const std::streamoff left = in.tellg() - at;
+  in.seekg(at);
+  if (left < 0 || n > std::uint64_t(left) / (sizeof(T) > 0 ? sizeof(T) : 1)) return false;
   v.resize(n);
   return bool(in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))));
 }

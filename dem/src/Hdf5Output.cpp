@@ -82,6 +82,49 @@ void Hdf5Output::add_series(const std::string& name, const std::string& unit, in
   series_.push_back(std::move(s));
 }
 
+namespace {
+
+struct SeriesSpec {
+  std::string name, unit;
+  int columns;
+};
+
+// Every /timeseries dataset, in the order of on_sample's rows.
+std::vector<SeriesSpec> series_layout(const Simulation& sim) {
+  std::vector<SeriesSpec> l = {{"time", "s", 1},
+                               {"step", "1", 1},
+                               {"kinetic_energy", "J", 1},
+                               {"rotational_energy", "J", 1},
+                               {"particle_count", "1", 1},
+                               {"particle_contacts", "1", 1},
+                               {"wall_contacts", "1", 1},
+                               {"gravitational_energy", "J", 1},
+                               {"elastic_energy", "J", 1}};
+  if (sim.settings().energy_ledger) {
+    for (const char* n : {"normal_damping", "tangential", "rolling", "wall_work"})
+      l.push_back({std::string("energy_ledger/") + n, "J", 1});
+  }
+  for (const auto& w : sim.settings().walls) {
+    const std::string g = "walls/" + w.name;
+    l.push_back({g + "/force", "N", 3});
+    l.push_back({g + "/torque", "N m", 3});
+    l.push_back({g + "/angle", "rad", 1});
+  }
+  for (const auto& m : sim.settings().meshes) {
+    const std::string g = "meshes/" + m.name;
+    l.push_back({g + "/force", "N", 3});
+    l.push_back({g + "/torque", "N m", 3});
+    l.push_back({g + "/torque_from_forces", "N m", 3});
+    l.push_back({g + "/normal_force", "N", 3});
+    l.push_back({g + "/normal_torque", "N m", 3});
+    l.push_back({g + "/angle", "rad", 1});
+    l.push_back({g + "/contacts", "1", 1});
+  }
+  return l;
+}
+
+}  // namespace
+
 void Hdf5Output::on_start(const Simulation& sim) {
   if (settings_.continue_existing) {
     error_ = "'" + settings_.path + "' was reopened to continue a run, but the run starts afresh";
@@ -93,15 +136,6 @@ void Hdf5Output::on_start(const Simulation& sim) {
   H5Gclose(snaps);
   const hid_t walls = H5Gcreate2(file_, "/timeseries/walls", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   H5Gclose(walls);
-  add_series("time", "s", 1);
-  add_series("step", "1", 1);
-  add_series("kinetic_energy", "J", 1);
-  add_series("rotational_energy", "J", 1);
-  add_series("particle_count", "1", 1);
-  add_series("particle_contacts", "1", 1);
-  add_series("wall_contacts", "1", 1);
-  add_series("gravitational_energy", "J", 1);
-  add_series("elastic_energy", "J", 1);
   if (sim.settings().energy_ledger) {
     const hid_t ledger =
         H5Gcreate2(file_, "/timeseries/energy_ledger", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -109,10 +143,6 @@ void Hdf5Output::on_start(const Simulation& sim) {
                            "sums since the start: wall_work = change of the four energies + "
                            "normal_damping + tangential + rolling");
     H5Gclose(ledger);
-    add_series("energy_ledger/normal_damping", "J", 1);
-    add_series("energy_ledger/tangential", "J", 1);
-    add_series("energy_ledger/rolling", "J", 1);
-    add_series("energy_ledger/wall_work", "J", 1);
   }
   for (const auto& w : sim.settings().walls) {
     const std::string g = "walls/" + w.name;
@@ -122,9 +152,6 @@ void Hdf5Output::on_start(const Simulation& sim) {
                            "load exerted by the particles on the wall; torque about the wall's "
                            "torque reference point");
     H5Gclose(group);
-    add_series(g + "/force", "N", 3);
-    add_series(g + "/torque", "N m", 3);
-    add_series(g + "/angle", "rad", 1);
   }
   if (!sim.settings().meshes.empty()) {
     const hid_t meshes = H5Gcreate2(file_, "/timeseries/meshes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -138,14 +165,8 @@ void Hdf5Output::on_start(const Simulation& sim) {
                            "load exerted by the particles on the mesh wall; torque about its "
                            "rotation origin (or torque reference point)");
     H5Gclose(group);
-    add_series(g + "/force", "N", 3);
-    add_series(g + "/torque", "N m", 3);
-    add_series(g + "/torque_from_forces", "N m", 3);
-    add_series(g + "/normal_force", "N", 3);
-    add_series(g + "/normal_torque", "N m", 3);
-    add_series(g + "/angle", "rad", 1);
-    add_series(g + "/contacts", "1", 1);
   }
+  for (const auto& spec : series_layout(sim)) add_series(spec.name, spec.unit, spec.columns);
   write_mesh_surfaces(sim);
   const auto& templates = sim.clump_templates();
   if (!templates.empty()) {
@@ -317,20 +338,29 @@ ErrorText Hdf5Output::on_restart(const Simulation& sim, StateReader& in) {
   std::uint64_t rows = 0, series = 0, snapshots = 0, meshes = 0;
   if (!in.get(layout) || layout != "hdf5-output-1" || !in.get(rows) || !in.get(series))
     return "the checkpoint holds no HDF5 output state";
+  const std::vector<SeriesSpec> expected = series_layout(sim);
+  if (series != expected.size())
+    return "the checkpoint's HDF5 output has " + std::to_string(series) + " time series, this run " +
+           std::to_string(expected.size()) + " (other walls, meshes or energy ledger)";
   for (std::uint64_t k = 0; k < series && in.ok(); ++k) {
     Series s;
     std::int64_t columns = 0;
     in.get(s.name);
     in.get(columns);
+    if (s.name != expected[k].name || columns != expected[k].columns)
+      return "the checkpoint's HDF5 output has time series " + s.name + " where this run has " + expected[k].name;
+    s.unit = expected[k].unit;
     s.columns = int(columns);
     const std::string path = "/timeseries/" + s.name;
     s.id = H5Dopen2(file_, path.c_str(), H5P_DEFAULT);
     if (s.id < 0) return file + " has no dataset " + path + " to continue";
     const hid_t space = H5Dget_space(s.id);
     hsize_t dims[2] = {0, 0};
-    H5Sget_simple_extent_dims(space, dims, nullptr);
+    const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
     H5Sclose(space);
     series_.push_back(std::move(s));
+    if (rank != (columns == 1 ? 1 : 2) || (rank == 2 && dims[1] != hsize_t(columns)))
+      return file + ": " + path + " does not have the checkpoint's shape";
     if (dims[0] < rows)
       return file + " holds " + std::to_string(dims[0]) + " rows of " + path + ", the checkpoint " +
              std::to_string(rows);
@@ -362,24 +392,31 @@ ErrorText Hdf5Output::on_restart(const Simulation& sim, StateReader& in) {
   in.get(last_snapshot_step_);
   if (!in.at_end()) return "the checkpoint's HDF5 output state is damaged";
   for (std::size_t m = 0; m < meshes; ++m) add_mesh_shape(sim, m);
-  // What the interrupted run wrote after its checkpoint.
+  // What the interrupted run wrote after its checkpoint; a file that does not let it go is
+  // refused (the caller starts over).
   for (std::size_t k = snapshots_.size();; ++k) {
     char name[64];
     std::snprintf(name, sizeof name, "/snapshots/%06zu", k);
-    if (H5Lexists(file_, name, H5P_DEFAULT) <= 0) break;
-    H5Ldelete(file_, name, H5P_DEFAULT);
+    const htri_t exists = H5Lexists(file_, name, H5P_DEFAULT);
+    if (exists < 0) return file + ": cannot read /snapshots";
+    if (exists == 0) break;
+    if (H5Ldelete(file_, name, H5P_DEFAULT) < 0) return file + ": cannot delete " + name;
   }
   // The final state, and whatever a caller appended to the finished file (its own groups).
   std::vector<std::string> later;
   H5G_info_t root{};
-  H5Gget_info_by_name(file_, "/", &root, H5P_DEFAULT);
+  if (H5Gget_info_by_name(file_, "/", &root, H5P_DEFAULT) < 0) return file + ": cannot read its root group";
   for (hsize_t k = 0; k < root.nlinks; ++k) {
     char name[256] = {};
-    H5Lget_name_by_idx(file_, "/", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT);
+    if (H5Lget_name_by_idx(file_, "/", H5_INDEX_NAME, H5_ITER_INC, k, name, sizeof name, H5P_DEFAULT) < 0)
+      return file + ": cannot read its root group";
     const std::string n = name;
     if (n != "timeseries" && n != "snapshots" && n != "meshes" && n != "clump_templates") later.push_back("/" + n);
   }
-  for (const auto& n : later) H5Ldelete(file_, n.c_str(), H5P_DEFAULT);
+  for (const auto& n : later)
+    if (H5Ldelete(file_, n.c_str(), H5P_DEFAULT) < 0) return file + ": cannot delete " + n;
+  for (const auto& r : snapshots_)
+    if (H5Lexists(file_, r.group.c_str(), H5P_DEFAULT) <= 0) return file + " has lost snapshot " + r.group;
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
   write_xdmf();
   return std::nullopt;

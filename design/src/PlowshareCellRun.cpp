@@ -295,7 +295,13 @@ CellRunRecord run_cell(const PlowshareCell& cell, const CellRunSettings& rs, boo
   }
   controller.value().add_observer(&measurement);
   if (continuing) {
-    if (auto e = controller.value().continue_from(rs.checkpoint_path.string(), sim)) throw ContinuationRefused(*e);
+    dem::ErrorText refused;
+    try {
+      refused = controller.value().continue_from(rs.checkpoint_path.string(), sim);
+    } catch (const std::exception& e) {  // a damaged file that asks for too much memory
+      refused = std::string("checkpoint '") + rs.checkpoint_path.string() + "': " + e.what();
+    }
+    if (refused) throw ContinuationRefused(*refused);
   }
   const std::uint64_t first_step = sim.step_count();
   if (auto e = controller.value().run(sim)) {

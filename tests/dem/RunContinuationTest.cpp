@@ -12,6 +12,8 @@
 #include "DemTestSupport.h"
 #include "dem/Checkpoint.h"
 #include "dem/Hdf5Output.h"
+#include "dem/InflowSource.h"
+#include "dem/RandomFill.h"
 #include "dem/RunController.h"
 
 namespace plowshare::dem {
@@ -297,6 +299,92 @@ TEST(RunContinuation, ACheckpointDueIsWrittenWithinOneMoreIntervalWithoutARebuil
   EXPECT_EQ(read.step_count(), 200u);  // due at step 100, forced at 200 (the last, due at 300, at 400: past the end)
   EXPECT_EQ(sim.neighbour_rebuilds(), plain.neighbour_rebuilds() + 1);  // the forced one
   fs::remove(checkpoint);
+}
+
+// An inflow's particles and its own state are untouched by checkpoints: a bed falling into a
+// box while an inflow feeds it ends, with checkpoints, where it ends without them. (Particles
+// added after a step's rebuild make a checkpoint wait for the next step's list; in this run
+// the bits come out the same without that wait too.)
+TEST(RunContinuation, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
+  const fs::path checkpoint = fs::temp_directory_path() / "dem_run_checkpoints_inflow.bin";
+  SimulationSettings s;
+  s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
+  s.walls = {test::box_wall({-0.02, -0.02, 0}, {0.02, 0.02, 0.1}, true)};
+  s.expected_min_radius_m = 0.9e-3;
+  s.expected_max_radius_m = 1e-3;
+  s.time_step_s = 1e-5;
+  // A bed already falling into the box, so that the spheres touch several others and the
+  // summation order shows in the bits.
+  RandomFillSettings bed;
+  bed.region.min_m = {-0.02, -0.02, 0.0};
+  bed.region.max_m = {0.02, 0.02, 0.025};
+  bed.min_radius_m = 0.9e-3;
+  bed.max_radius_m = 1e-3;
+  bed.target_count = 800;
+  s.particles = random_fill(bed).value();
+  s.threads = 2;
+  s.min_particles_per_thread = 1;
+  InflowSettings in;
+  in.region.min_m = {-0.015, -0.015, 0.03};
+  in.region.max_m = {0.015, 0.015, 0.035};
+  in.mass_rate_kg_s = 0.1;
+  in.min_radius_m = 0.9e-3;
+  in.max_radius_m = 1e-3;
+  in.velocity_m_s = {0, 0, -0.3};
+  auto run_with = [&](double checkpoint_every_s) {
+    Simulation sim = test::make_simulation(s);
+    auto run = RunController::create({0.03, 0.0, 0.0, checkpoint_every_s, checkpoint.string()}).value();
+    run.add_inflow(InflowSource::create(in).value());
+    EXPECT_FALSE(run.run(sim).has_value());
+    return sim;
+  };
+  const Simulation plain = run_with(0.0);
+  const Simulation checked = run_with(0.002);
+  ASSERT_GT(plain.particles().size(), 50u);
+  ASSERT_EQ(plain.particles().size(), checked.particles().size());
+  EXPECT_EQ(checked.neighbour_rebuilds(), plain.neighbour_rebuilds() + 14);  // due at 2, 4, ..., 28 ms
+  const auto a = positions_by_id(plain), b = positions_by_id(checked);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
+  fs::remove(checkpoint);
+}
+
+// A short or damaged state never reads past its end: every read after the first failure fails.
+TEST(RunContinuation, StateReaderRefusesAShortOrDamagedState) {
+  StateWriter w;
+  w.put(std::uint64_t(7));
+  w.put(std::vector<double>{1.0, 2.0, 3.0});
+  w.put(std::string("tag"));
+  {
+    StateReader r(w.bytes());
+    std::uint64_t n = 0;
+    std::vector<double> v;
+    std::string t;
+    EXPECT_TRUE(r.get(n) && r.get(v) && r.get(t));
+    EXPECT_EQ(n, 7u);
+    EXPECT_EQ(v, (std::vector<double>{1.0, 2.0, 3.0}));
+    EXPECT_EQ(t, "tag");
+    EXPECT_TRUE(r.at_end());
+  }
+  const std::string cut = w.bytes().substr(0, w.bytes().size() - 2);
+  {
+    StateReader r(cut);
+    std::uint64_t n = 0;
+    std::vector<double> v;
+    std::string t;
+    EXPECT_TRUE(r.get(n) && r.get(v));
+    EXPECT_FALSE(r.get(t));
+    EXPECT_FALSE(r.ok());
+    EXPECT_FALSE(r.get(n));  // stays failed
+  }
+  std::string huge = w.bytes();
+  const std::uint64_t absurd = std::uint64_t(1) << 60;  // the vector's length, damaged
+  std::memcpy(huge.data() + sizeof(std::uint64_t), &absurd, sizeof absurd);
+  StateReader r(huge);
+  std::uint64_t n = 0;
+  std::vector<double> v;
+  EXPECT_TRUE(r.get(n));
+  EXPECT_FALSE(r.get(v));
+  EXPECT_TRUE(v.empty());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -184,7 +185,8 @@ TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
   }
   // Killed as soon as its first checkpoint (t = 0.1 s, of 0.65 s) is on disk.
   bool killed = false;
-  for (int waited_ms = 0; waited_ms < 120000; ++waited_ms) {
+  const auto started = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - started < std::chrono::seconds(300)) {
     if (fs::exists(checkpoint)) {
       kill(child, SIGKILL);
       killed = true;
@@ -200,11 +202,13 @@ TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
 
   std::ostringstream again;
   ASSERT_EQ(run_study(dir / "killed" / "study.toml", {}, again, err), 0) << err.str();
-  // A kill in the middle of an HDF5 flush can leave a file that does not reopen: then the run
-  // starts again and says so. Either way the table is that of the study that never stopped.
+  // The kill comes right after the checkpoint's HDF5 flush, so the file reopens; only a kill in
+  // the middle of a flush could leave one that does not (then the run starts again and says
+  // so). Either way the table is that of the study that never stopped.
   const bool continued = again.str().find("continued from its checkpoint at t = ") != std::string::npos;
   const bool restarted = again.str().find("the checkpoint could not be continued") != std::string::npos;
   EXPECT_TRUE(continued != restarted) << again.str();
+  EXPECT_TRUE(continued || again.str().find("cannot reopen HDF5 file") != std::string::npos) << again.str();
   EXPECT_NE(again.str().find("a checkpoint of an interrupted run is in runs/.inflight"), std::string::npos);
   EXPECT_EQ(read_file(dir / "killed" / "results" / "ranking.csv"), read_file(dir / "whole" / "results" / "ranking.csv"));
   EXPECT_TRUE(fs::is_empty(dir / "killed" / "results" / "runs" / ".inflight"));

@@ -119,8 +119,11 @@ class Simulation {
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
   // True when the neighbour list was rebuilt during the last step, from the positions the
   // particles still have: a rebuild now (rebuild_now, as a checkpoint does) would give the same
-  // order and list, so a checkpoint written now leaves the run's bits as they were.
-  bool list_built_at_this_step() const { return rebuilt_at_step_ == step_count_ && step_count_ > 0; }
+  // order and list, so a checkpoint written now leaves the run's bits as they were. False once
+  // particles were added after that rebuild (an inflow): they wait for the next step's.
+  bool list_built_at_this_step() const {
+    return rebuilt_at_step_ == step_count_ && step_count_ > 0 && !rebuild_requested_;
+  }
   std::size_t pair_count() const { return neighbors_.pair_count(); }
   std::size_t wall_slot_overflows() const { return wall_slot_overflows_; }
   EnergyReport energies() const;

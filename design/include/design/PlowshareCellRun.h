@@ -40,8 +40,9 @@ struct CellRunSettings {
   // carries the same run_tag, the run continues from it instead of starting again; one that
   // cannot be continued (another tag, another set-up, a damaged file) is started again, with
   // a warning saying why. Checkpoints leave the run's bits alone (RunController writes them at
-  // steps that rebuilt the neighbour list), and a continued run is bitwise identical to an
-  // uninterrupted one with the same threads, with or without checkpoints.
+  // steps that rebuilt the neighbour list; only one forced after a whole interval without a
+  // rebuild would not), and a continued run is bitwise identical to an uninterrupted one with
+  // the same threads.
   std::filesystem::path checkpoint_path;
   double checkpoint_every_s = 0.0;
   std::string run_tag;
