@@ -347,7 +347,10 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     results.push_back(std::move(r));
   }
 
-  for (const auto& stray : fs::directory_iterator(inflight)) fs::remove_all(stray.path());
+  // Strays (designs no longer in the study, stale files): listed first, then removed.
+  std::vector<fs::path> strays;
+  for (const auto& stray : fs::directory_iterator(inflight)) strays.push_back(stray.path());
+  for (const auto& stray : strays) fs::remove_all(stray);
 
   // Stage 3: ranking and promotion.
   std::vector<RankedDesign> ranked;
