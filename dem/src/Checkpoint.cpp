@@ -36,18 +36,40 @@ void put(std::ofstream& out, const std::vector<T>& v) {
   out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
 }
 
+void put(std::ofstream& out, const std::string& bytes) {
+  const std::uint64_t n = bytes.size();
+  out.write(reinterpret_cast<const char*>(&n), sizeof n);
+  out.write(bytes.data(), std::streamsize(n));
+}
+
+// The file with its size, so that a damaged length never asks for more memory than the file
+// has bytes left.
+struct CheckpointFile : std::ifstream {
+  explicit CheckpointFile(const std::string& path) : std::ifstream(path, std::ios::binary | std::ios::ate) {
+    bytes = std::uint64_t(std::max<std::streamoff>(0, tellg()));
+    seekg(0);
+  }
+  bool read_length(std::uint64_t& n, std::size_t element_bytes) {
+    if (!read(reinterpret_cast<char*>(&n), sizeof n)) return false;
+    const std::streamoff at = tellg();
+    return at >= 0 && n <= (bytes - std::uint64_t(at)) / element_bytes;
+  }
+  std::uint64_t bytes = 0;
+};
+
 template <typename T>
-bool get(std::ifstream& in, std::vector<T>& v) {
+bool get(CheckpointFile& in, std::vector<T>& v) {
   std::uint64_t n = 0;
-  if (!in.read(reinterpret_cast<char*>(&n), sizeof n)) return false;
-  // A damaged length must not ask for more memory than the file has bytes left.
-  const std::streampos at = in.tellg();
-  in.seekg(0, std::ios::end);
-  const std::streamoff left = in.tellg() - at;
-  in.seekg(at);
-  if (left < 0 || n > std::uint64_t(left) / (sizeof(T) > 0 ? sizeof(T) : 1)) return false;
+  if (!in.read_length(n, sizeof(T))) return false;
   v.resize(n);
   return bool(in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))));
+}
+
+bool get(CheckpointFile& in, std::string& bytes) {
+  std::uint64_t n = 0;
+  if (!in.read_length(n, 1)) return false;
+  bytes.resize(n);
+  return bool(in.read(bytes.data(), std::streamsize(n)));
 }
 
 }  // namespace
@@ -109,7 +131,7 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path,
       put(out, sim.triangle_torque_sum(m));
     }
     put(out, std::vector<std::uint64_t>{observer_states.size()});
-    for (const auto& state : observer_states) put(out, std::vector<char>(state.begin(), state.end()));
+    for (const auto& state : observer_states) put(out, state);
     out.flush();
     if (!out) return "error while writing checkpoint '" + tmp + "'";
   }
@@ -120,7 +142,7 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path,
 
 ErrorText read_checkpoint(const std::string& path, Simulation& sim,
                           std::vector<std::string>* observer_states) {
-  std::ifstream in(path, std::ios::binary);
+  CheckpointFile in(path);
   if (!in) return "cannot open checkpoint '" + path + "'";
   char magic[sizeof kMagic] = {};
   in.read(magic, sizeof magic);
@@ -192,11 +214,10 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
         return "checkpoint '" + path + "' is inconsistent (triangle counts of the meshes differ)";
     }
     if (!get(in, states) || states.size() != 1) return "checkpoint '" + path + "' is truncated";
-    for (std::uint64_t k = 0; k < states[0]; ++k) {
-      std::vector<char> bytes;
+    observer_bytes.resize(states[0] <= in.bytes ? states[0] : 0);
+    for (auto& bytes : observer_bytes)
       if (!get(in, bytes)) return "checkpoint '" + path + "' is truncated";
-      observer_bytes.emplace_back(bytes.begin(), bytes.end());
-    }
+    if (observer_bytes.size() != states[0]) return "checkpoint '" + path + "' is truncated";
   }
   sim.restore_state(std::move(p), step, std::move(contacts), std::move(b));
   sim.restore_mesh_motion(motions, mesh_loads);

@@ -64,7 +64,7 @@ class CellMeasurement : public dem::Observer {
   void on_checkpoint(const dem::Simulation&, dem::StateWriter& out) override {
     out.put(std::string("cell-measurement-1"));
     out.put(rs_.run_tag);
-    out.put(wall_before_ + wall_s());
+    out.put(total_wall_s());
     out.put(rec_.continued_at_s);
     out.put(rec_.history);
     out.put(rec_.passes);
@@ -279,8 +279,7 @@ CellRunRecord run_cell(const PlowshareCell& cell, const CellRunSettings& rs, boo
   if (!controller) throw std::runtime_error("the cell's run schedule: " + controller.error());
   const double dt = sim.time_step_s();
   const auto sample_steps = std::max<std::uint64_t>(1, std::llround(rs.output_interval_s / dt));
-  const std::uint64_t total_steps = dem::RunController::step_count_to(schedule, sim);
-  CellMeasurement measurement(cell, rs, sample_steps, total_steps, rec);
+  CellMeasurement measurement(cell, rs, sample_steps, dem::RunController::step_count_to(schedule, sim), rec);
   std::unique_ptr<dem::Hdf5Output> output;
   if (!rs.h5_path.empty()) {
     dem::Hdf5OutputSettings hs{rs.h5_path.string(), 50};
@@ -306,7 +305,7 @@ CellRunRecord run_cell(const PlowshareCell& cell, const CellRunSettings& rs, boo
   const std::uint64_t first_step = sim.step_count();
   if (auto e = controller.value().run(sim)) {
     // Before its first step, the run failed to take up the checkpoint's observer states.
-    if (continuing && sim.step_count() == first_step && first_step < total_steps) throw ContinuationRefused(*e);
+    if (continuing && sim.step_count() == first_step) throw ContinuationRefused(*e);
     throw std::runtime_error(*e);
   }
   if (output && !output->error().empty()) throw std::runtime_error(output->error());

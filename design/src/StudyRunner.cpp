@@ -82,9 +82,12 @@ std::string short_number(double v, const char* format = "%.3g") {
   return b;
 }
 
+// A run's files in runs/ (beside its record <name>.json); in flight also <name>.checkpoint.
+constexpr const char* kRunFileExtensions[] = {".h5", ".xdmf", ".forcemap.xdmf"};
+
 // Moves a finished run's files from the in-flight folder into runs/.
 void move_into_place(const fs::path& from_dir, const fs::path& to_dir, const std::string& name) {
-  for (const char* ext : {".h5", ".xdmf", ".forcemap.xdmf"}) {
+  for (const char* ext : kRunFileExtensions) {
     const fs::path from = from_dir / (name + ext);
     if (fs::exists(from)) fs::rename(from, to_dir / (name + ext));
   }
@@ -224,7 +227,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   // The run in flight when a study was interrupted is continued from its checkpoint (when its
   // inputs are unchanged); whatever else the folder holds is cleared once the runs are done.
   auto clear_in_flight = [&](const std::string& name) {
-    for (const char* ext : {".h5", ".xdmf", ".forcemap.xdmf", ".checkpoint"}) fs::remove(inflight / (name + ext));
+    for (const char* ext : kRunFileExtensions) fs::remove(inflight / (name + ext));
+    fs::remove(inflight / (name + ".checkpoint"));
   };
   std::vector<DesignResult> results;
   json designs = json::array();
