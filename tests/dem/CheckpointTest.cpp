@@ -21,11 +21,7 @@ SimulationSettings churning_box() {
   return s;
 }
 
-std::vector<Vec3> by_id(const ParticleStore& p, const std::vector<Vec3>& field) {
-  std::vector<Vec3> out(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = field[i];
-  return out;
-}
+using test::by_id;
 
 TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_test.bin";
@@ -83,20 +79,9 @@ TEST(Checkpoint, RestartWithClumpsContinuesBitwiseIdentically) {
 
 TEST(Checkpoint, InflowContinuesIdenticallyAfterRestart) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_inflow.bin";
-  SimulationSettings s;
-  s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
-  s.walls = {test::box_wall({-0.02, -0.02, 0}, {0.02, 0.02, 0.1}, true)};
-  s.expected_min_radius_m = 0.9e-3;
-  s.expected_max_radius_m = 1e-3;
-  s.time_step_s = 1e-5;
-  InflowSettings in;
-  in.region.min_m = {-0.015, -0.015, 0.03};
-  in.region.max_m = {0.015, 0.015, 0.035};
-  in.mass_rate_kg_s = 0.01;
-  in.min_radius_m = 0.9e-3;
-  in.max_radius_m = 1e-3;
-  in.velocity_m_s = {0, 0, -0.3};
-  const InflowSource source = InflowSource::create(in).value();
+  const test::FillingBox box = test::filling_box(0.01);
+  const SimulationSettings& s = box.settings;
+  const InflowSource source = InflowSource::create(box.inflow).value();
   auto advance = [&](Simulation& sim, int steps) {
     for (int k = 0; k < steps; ++k) {
       sim.step();

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "dem/ClumpInsertion.h"
+#include "dem/InflowSource.h"
 #include "dem/RandomFill.h"
 #include "dem/Simulation.h"
 
@@ -145,6 +146,41 @@ inline SimulationSettings turning_drum_bed(std::size_t spheres, std::size_t clum
   s.threads = 2;
   s.min_particles_per_thread = 1;
   return s;
+}
+
+}  // namespace plowshare::dem::test
+
+namespace plowshare::dem::test {
+
+// An open box (40 x 40 mm, 100 mm high) fed by an inflow of spheres of 0.9 to 1 mm falling at
+// 0.3 m/s from 30-35 mm up; material e 0.5, mu 0.5, Crr 0.2, E 1e7 Pa.
+struct FillingBox {
+  SimulationSettings settings;
+  InflowSettings inflow;
+};
+inline FillingBox filling_box(double mass_rate_kg_s) {
+  FillingBox b;
+  SimulationSettings& s = b.settings;
+  s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};
+  s.walls = {box_wall({-0.02, -0.02, 0}, {0.02, 0.02, 0.1}, true)};
+  s.expected_min_radius_m = 0.9e-3;
+  s.expected_max_radius_m = 1e-3;
+  s.time_step_s = 1e-5;
+  InflowSettings& in = b.inflow;
+  in.region.min_m = {-0.015, -0.015, 0.03};
+  in.region.max_m = {0.015, 0.015, 0.035};
+  in.mass_rate_kg_s = mass_rate_kg_s;
+  in.min_radius_m = 0.9e-3;
+  in.max_radius_m = 1e-3;
+  in.velocity_m_s = {0, 0, -0.3};
+  return b;
+}
+
+// A per-particle field in id order, so that runs sorted differently compare row by row.
+inline std::vector<Vec3> by_id(const ParticleStore& p, const std::vector<Vec3>& field) {
+  std::vector<Vec3> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[p.id[i]] = field[i];
+  return out;
 }
 
 }  // namespace plowshare::dem::test

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/Hdf5Reading.h"
 #include "DemTestSupport.h"
 #include "dem/Checkpoint.h"
 #include "dem/Hdf5Output.h"
@@ -21,29 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<double> read_doubles(const fs::path& file, const std::string& path) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return {};
-  std::vector<double> v;
-  const hid_t ds = H5Dopen2(f, path.c_str(), H5P_DEFAULT);
-  if (ds >= 0) {
-    const hid_t space = H5Dget_space(ds);
-    v.resize(std::size_t(H5Sget_simple_extent_npoints(space)));
-    if (!v.empty()) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-    H5Sclose(space);
-    H5Dclose(ds);
-  }
-  H5Fclose(f);
-  return v;
-}
-
-bool has(const fs::path& file, const std::string& path) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return false;
-  const bool found = H5Lexists(f, path.c_str(), H5P_DEFAULT) > 0;
-  H5Fclose(f);
-  return found;
-}
+using plowshare::test::h5_has;
+using plowshare::test::read_h5_doubles;
 
 std::string text_of(const fs::path& p) {
   std::ifstream in(p);
@@ -132,8 +112,8 @@ TEST(RunContinuation, HdfFileAndObserversContinueAsIfTheRunHadNeverStopped) {
     H5Gclose(g);
     H5Fclose(f);
   }
-  ASSERT_TRUE(has(cut, "/final"));
-  ASSERT_TRUE(has(cut, "/snapshots/000006"));  // 13 ms, the interrupted run's last state
+  ASSERT_TRUE(h5_has(cut, "/final"));
+  ASSERT_TRUE(h5_has(cut, "/snapshots/000006"));  // 13 ms, the interrupted run's last state
   EnergyTally tally;
   {
     Simulation sim = test::make_simulation(drop_on_meshed_floor());
@@ -154,30 +134,27 @@ TEST(RunContinuation, HdfFileAndObserversContinueAsIfTheRunHadNeverStopped) {
 
   EXPECT_EQ(tally.steps, whole_tally.steps);
   EXPECT_EQ(tally.energy_sum_j, whole_tally.energy_sum_j);
-  EXPECT_FALSE(has(cut, "/metrics"));
+  EXPECT_FALSE(h5_has(cut, "/metrics"));
   for (const char* series : {"/timeseries/time", "/timeseries/kinetic_energy", "/timeseries/particle_contacts",
                              "/timeseries/meshes/floor/force", "/timeseries/meshes/floor/torque",
                              "/timeseries/meshes/floor/contacts"}) {
-    const auto a = read_doubles(whole, series), b = read_doubles(cut, series);
-    EXPECT_EQ(a.size(), 21u * (std::string(series).find("floor/") != std::string::npos &&
-                                       std::string(series).find("contacts") == std::string::npos
-                                   ? 3u
-                                   : 1u))
-        << series;
+    const auto a = read_h5_doubles(whole, series), b = read_h5_doubles(cut, series);
+    const bool vector = std::string(series).ends_with("force") || std::string(series).ends_with("torque");
+    EXPECT_EQ(a.size(), 21u * (vector ? 3u : 1u)) << series;  // samples at the first step and every 1 ms
     EXPECT_EQ(a, b) << series;
   }
   // Snapshots every 2 ms from 2 to 20 ms (10), then the final state; the force maps of the
   // snapshots after the checkpoint and of the whole run match too.
-  EXPECT_TRUE(has(cut, "/snapshots/000009"));
-  EXPECT_FALSE(has(cut, "/snapshots/000010"));
+  EXPECT_TRUE(h5_has(cut, "/snapshots/000009"));
+  EXPECT_FALSE(h5_has(cut, "/snapshots/000010"));
   for (const char* data : {"/snapshots/000005/position", "/snapshots/000006/meshes/floor/mean_force_n",
                            "/snapshots/000009/velocity", "/final/position", "/final/meshes/floor/mean_force_n",
                            "/final/meshes/floor/mean_torque_nm"}) {
-    const auto a = read_doubles(whole, data), b = read_doubles(cut, data);
+    const auto a = read_h5_doubles(whole, data), b = read_h5_doubles(cut, data);
     EXPECT_FALSE(a.empty()) << data;
     EXPECT_EQ(a, b) << data;
   }
-  const auto force = read_doubles(whole, "/final/meshes/floor/mean_force_n");
+  const auto force = read_h5_doubles(whole, "/final/meshes/floor/mean_force_n");
   EXPECT_LT(force[2] + force[5], 0.0);  // the spheres push the floor down
   EXPECT_EQ(text_of(root / "whole" / "run.xdmf"), text_of(root / "cut" / "run.xdmf"));
   fs::remove_all(root);
@@ -235,11 +212,7 @@ TEST(RunContinuation, RefusesACheckpointOfOtherObserversOrAFileNotReopened) {
   fs::remove_all(root);
 }
 
-std::vector<Vec3> positions_by_id(const Simulation& sim) {
-  std::vector<Vec3> out(sim.particles().size());
-  for (std::size_t i = 0; i < out.size(); ++i) out[sim.particles().id[i]] = sim.particles().position[i];
-  return out;
-}
+std::vector<Vec3> positions_by_id(const Simulation& sim) { return test::by_id(sim.particles(), sim.particles().position); }
 
 // Checkpoints wait for a step that rebuilt the neighbour list, where writing one re-sorts and
 // rebuilds to the same order and list: a churning drum of 350 spheres with checkpoints every
@@ -307,12 +280,8 @@ TEST(RunContinuation, ACheckpointDueIsWrittenWithinOneMoreIntervalWithoutARebuil
 // the bits come out the same without that wait too.)
 TEST(RunContinuation, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
   const fs::path checkpoint = fs::temp_directory_path() / "dem_run_checkpoints_inflow.bin";
-  SimulationSettings s;
-  s.materials = {test::test_material(0.5, 0.5, 0.2, 1e7)};
-  s.walls = {test::box_wall({-0.02, -0.02, 0}, {0.02, 0.02, 0.1}, true)};
-  s.expected_min_radius_m = 0.9e-3;
-  s.expected_max_radius_m = 1e-3;
-  s.time_step_s = 1e-5;
+  test::FillingBox box = test::filling_box(0.1);
+  SimulationSettings& s = box.settings;
   // A bed already falling into the box, so that the spheres touch several others and the
   // summation order shows in the bits.
   RandomFillSettings bed;
@@ -324,17 +293,10 @@ TEST(RunContinuation, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
   s.particles = random_fill(bed).value();
   s.threads = 2;
   s.min_particles_per_thread = 1;
-  InflowSettings in;
-  in.region.min_m = {-0.015, -0.015, 0.03};
-  in.region.max_m = {0.015, 0.015, 0.035};
-  in.mass_rate_kg_s = 0.1;
-  in.min_radius_m = 0.9e-3;
-  in.max_radius_m = 1e-3;
-  in.velocity_m_s = {0, 0, -0.3};
   auto run_with = [&](double checkpoint_every_s) {
     Simulation sim = test::make_simulation(s);
     auto run = RunController::create({0.03, 0.0, 0.0, checkpoint_every_s, checkpoint.string()}).value();
-    run.add_inflow(InflowSource::create(in).value());
+    run.add_inflow(InflowSource::create(box.inflow).value());
     EXPECT_FALSE(run.run(sim).has_value());
     return sim;
   };
@@ -346,6 +308,22 @@ TEST(RunContinuation, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
   const auto a = positions_by_id(plain), b = positions_by_id(checked);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
   fs::remove(checkpoint);
+}
+
+// Particles added after a step's rebuild (as an inflow adds them) are not in that list yet: the
+// step no longer counts as one whose list a checkpoint would rebuild unchanged.
+TEST(RunContinuation, ParticlesAddedAfterARebuildMakeTheListStale) {
+  Simulation sim = test::make_simulation(test::turning_drum_bed(120, 0));
+  int steps = 0;
+  do {
+    sim.step();
+  } while (!sim.list_built_at_this_step() && ++steps < 5000);
+  ASSERT_TRUE(sim.list_built_at_this_step()) << "no rebuild in 5000 steps";
+  const ParticleSpec far = test::sphere({0.0, 0.0, 0.5}, 1e-3);
+  ASSERT_FALSE(sim.add_particles(std::span<const ParticleSpec>(&far, 1)).has_value());
+  EXPECT_FALSE(sim.list_built_at_this_step());
+  sim.step();  // the added particle's rebuild
+  EXPECT_TRUE(sim.list_built_at_this_step());
 }
 
 // A short or damaged state never reads past its end: every read after the first failure fails.

@@ -3,13 +3,13 @@
 // that never stopped, bit for bit, and that of a run without checkpoints; a checkpoint of other
 // inputs is not taken up.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
+#include "../support/Hdf5Reading.h"
 #include "design/PlowshareCell.h"
 #include "design/PlowshareCellRun.h"
 #include "design/PowderMaterial.h"
@@ -44,21 +44,7 @@ CellRunSettings settings_in(const fs::path& dir, const std::string& tag) {
   return rs;
 }
 
-std::vector<double> read_doubles(const fs::path& file, const char* path) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return {};
-  std::vector<double> v;
-  const hid_t ds = H5Dopen2(f, path, H5P_DEFAULT);
-  if (ds >= 0) {
-    const hid_t space = H5Dget_space(ds);
-    v.resize(std::size_t(H5Sget_simple_extent_npoints(space)));
-    if (!v.empty()) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-    H5Sclose(space);
-    H5Dclose(ds);
-  }
-  H5Fclose(f);
-  return v;
-}
+using plowshare::test::read_h5_doubles;
 
 template <typename T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
@@ -105,7 +91,7 @@ TEST(CellRunContinuation, AnInterruptedRunContinuesFromItsCheckpointBitwise) {
   };
   EXPECT_THROW(run_plowshare_cell(cell, cut), std::runtime_error);
   ASSERT_TRUE(fs::exists(cut.checkpoint_path));
-  ASSERT_GT(read_doubles(cut.h5_path, "/timeseries/time").size(), 0u);
+  ASSERT_GT(read_h5_doubles(cut.h5_path, "/timeseries/time").size(), 0u);
 
   cut.progress = nullptr;
   const CellRunRecord continued = run_plowshare_cell(cell, cut);
@@ -118,8 +104,8 @@ TEST(CellRunContinuation, AnInterruptedRunContinuesFromItsCheckpointBitwise) {
   expect_same_record(whole, continued);
   for (const char* series : {"/timeseries/time", "/timeseries/kinetic_energy", "/timeseries/particle_contacts",
                              "/final/position", "/final/velocity"}) {
-    const auto a = read_doubles(root / "whole" / "run.h5", series);
-    const auto b = read_doubles(cut.h5_path, series);
+    const auto a = read_h5_doubles(root / "whole" / "run.h5", series);
+    const auto b = read_h5_doubles(cut.h5_path, series);
     EXPECT_FALSE(a.empty()) << series;
     EXPECT_TRUE(same_bits(a, b)) << series;
   }

@@ -2,7 +2,6 @@
 // atomically; a tiny sphere study simulated, ranked, reused when unchanged and resumed after an
 // interruption; a tiny corn-starch (clump) study simulated.
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <chrono>
 #include <cmath>
@@ -17,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "../support/Hdf5Reading.h"
 #include "design/StudyRunner.h"
 #include "geometry/MeshIO.h"
 #include "geometry/Primitives.h"
@@ -43,13 +43,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(text.find(from), from.size(), to);
 }
 
-bool h5_has(const fs::path& file, const char* path) {
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return false;
-  const bool found = H5Lexists(f, path, H5P_DEFAULT) > 0;
-  H5Fclose(f);
-  return found;
-}
+using plowshare::test::h5_has;
 
 // Two presets in the paper's drum with 20 mm grains (about 420) and a 0.1 s ramp: one
 // revolution after the ramp in about a second of compute.
