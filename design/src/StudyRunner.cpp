@@ -229,6 +229,17 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   auto clear_in_flight = [&](const std::string& name) {
     for (const char* ext : kRunFileExtensions) fs::remove(inflight / (name + ext));
     fs::remove(inflight / (name + ".checkpoint"));
+    fs::remove(inflight / (name + ".json"));
+  };
+  // A finished run is published in this order: its record is written into the in-flight folder
+  // (the mark that the run is done), the old record in runs/ is removed, the run's files are
+  // moved into runs/ and the record is moved last. A study stopped anywhere in between finds the
+  // finished record in flight and completes the publishing instead of running the design again.
+  auto publish_finished_run = [&](const std::string& name) {
+    fs::remove(runs / (name + ".json"));
+    move_into_place(inflight, runs, name);
+    fs::rename(inflight / (name + ".json"), runs / (name + ".json"));
+    clear_in_flight(name);
   };
   std::vector<DesignResult> results;
   json designs = json::array();
@@ -249,6 +260,12 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     const std::string hash = cell_input_hash(st.mesh, input, cell);
     const fs::path record_path = runs / (st.name + ".json");
     std::optional<CellRunRecord> record;
+    bool completed_publishing = false;
+    const fs::path finished_in_flight = inflight / (st.name + ".json");
+    if (!options.rerun && fs::exists(finished_in_flight) && read_run_record(finished_in_flight, hash)) {
+      publish_finished_run(st.name);
+      completed_publishing = true;
+    }
     if (!options.rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
     const bool reused = record.has_value();
     LoadMetricSettings ms;
@@ -257,7 +274,9 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     ms.axial_width_m = st.report.metrics.axial_width_m;
     ms.max_revolutions = study.fidelity.revolutions_averaged;
     if (reused) {
-      out << "  run " << st.name << ": reused (inputs unchanged, " << hash << ")\n";
+      out << "  run " << st.name << ": reused (inputs unchanged, " << hash << ")"
+          << (completed_publishing ? "; it had finished when the study was stopped, its files were moved into runs/" : "")
+          << '\n';
     } else {
       out << "  run " << st.name << ": " << cell.grains
           << (cell.settings.clumps.empty() ? " particles (" : " clumps (")
@@ -288,12 +307,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         record = run_plowshare_cell(cell, rs);
         const PlowshareLoadSummary summary = summarize_plowshare_loads(record->history, ms);
         append_run_results(rs.h5_path, cell, *record, summary);
-        // The old record goes first: a stop between the move and the new record must not
-        // leave an old record beside the new run's files.
-        fs::remove(record_path);
-        move_into_place(inflight, runs, st.name);
-        write_run_record(record_path, hash, *record);
-        clear_in_flight(st.name);
+        write_run_record(finished_in_flight, hash, *record);
+        publish_finished_run(st.name);
       } catch (const std::exception& e) {
         err << "design-study: design " << st.name << ": the run failed: " << e.what() << '\n';
         return 1;

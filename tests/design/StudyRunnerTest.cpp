@@ -131,7 +131,7 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
   EXPECT_EQ(read_file(results / "ranking.csv"), ranking);
   EXPECT_TRUE(study_json()["designs"][0]["simulation"]["reused"].get<bool>());
 
-  // A run killed after its files moved but before its record was written, and a stray
+  // A run whose record is gone (files in runs/, no record anywhere), and a stray
   // in-flight file: only that design runs again, and the in-flight folder is cleared.
   fs::remove(results / "runs" / "variant2.json");
   std::ofstream(results / "runs" / ".inflight" / "original.h5") << "half a file";
@@ -140,6 +140,22 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
   EXPECT_EQ(count_of(resumed.str(), ": reused (inputs unchanged"), 1u) << resumed.str();
   EXPECT_NE(resumed.str().find("run variant2: "), std::string::npos);
   EXPECT_TRUE(fs::is_empty(results / "runs" / ".inflight"));
+
+  // A study stopped while it published a finished run: the record is in flight, the .h5 and
+  // .xdmf were not moved yet, the force-map XDMF was. The run is not done again: its
+  // publishing is completed and the table is the same.
+  const fs::path runs = results / "runs";
+  const std::string ranking_before = read_file(results / "ranking.csv");
+  for (const char* ext : {".json", ".h5", ".xdmf"})
+    fs::rename(runs / (std::string("variant2") + ext), runs / ".inflight" / (std::string("variant2") + ext));
+  std::ostringstream published;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, published, err), 0) << err.str();
+  EXPECT_EQ(count_of(published.str(), ": reused (inputs unchanged"), 2u) << published.str();
+  EXPECT_EQ(count_of(published.str(), "it had finished when the study was stopped"), 1u) << published.str();
+  for (const char* ext : {".json", ".h5", ".xdmf", ".forcemap.xdmf"})
+    EXPECT_TRUE(fs::exists(runs / (std::string("variant2") + ext))) << ext;
+  EXPECT_TRUE(fs::is_empty(runs / ".inflight"));
+  EXPECT_EQ(read_file(results / "ranking.csv"), ranking_before);
   // Same input, one thread as the first time: the engine is deterministic, so is the table.
   std::ofstream(dir / "study.toml") << kTinyStudy;
   StudyRunOptions rerun;
