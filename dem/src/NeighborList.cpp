@@ -127,12 +127,13 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
     {
       for (std::size_t s = 0; s < t_count; ++s) thread_pairs_[s + 1] += thread_pairs_[s];
       partner_.resize(thread_pairs_[t_count]);
+      owner_.resize(thread_pairs_[t_count]);
       row_start_[n] = std::uint32_t(thread_pairs_[t_count]);
     }
     std::uint32_t k = std::uint32_t(thread_pairs_[t]);
     for (std::size_t i = i0; i < i1; ++i) {
       row_start_[i] = k;
-      k += count_[i];
+      for (const std::uint32_t end = k + count_[i]; k < end; ++k) owner_[k] = std::uint32_t(i);
     }
     std::copy(mine.begin(), mine.end(), partner_.begin() + std::ptrdiff_t(thread_pairs_[t]));
     thread_partner_[t] = std::move(mine);
@@ -143,7 +144,7 @@ std::size_t NeighborList::memory_bytes() const {
   std::size_t buffers = 0;
   for (const auto& b : thread_partner_) buffers += b.capacity();
   return (cell_of_.capacity() + cell_start_.capacity() + row_start_.capacity() +
-          partner_.capacity() + count_.capacity() + cell_fill_.capacity() + buffers) *
+          partner_.capacity() + owner_.capacity() + count_.capacity() + cell_fill_.capacity() + buffers) *
          sizeof(std::uint32_t);
 }
 

@@ -49,7 +49,6 @@ void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_forc
   std::uint8_t& mask = const_cast<std::uint8_t&>(p.wall_slot_mask[i]);
   std::uint8_t seen = 0;
   const std::uint32_t candidates = face_candidates_[i] | moving_face_bits_;
-  if (candidates == 0 && mask == 0 && !check_all_faces_) return;
   for (std::size_t fi = 0; fi < faces_.size(); ++fi) {
     if (!check_all_faces_ && !(candidates >> fi & 1u)) continue;
     const WallFace& face = faces_[fi];
@@ -286,10 +285,12 @@ void Simulation::compute_forces(double history_dt_s) {
   if (ledger_on) thread_ledger_.assign(std::size_t(t_count), {});
   const auto& rows = neighbors_.row_start();
   const auto& partner = neighbors_.partner();
+  const auto& owner = neighbors_.owner();
   const ContactModelSettings& models = settings_.models;
   const double dt = history_dt_s;
   touching_pairs_.resize(std::size_t(t_count));
 
+  constexpr std::uint32_t kSlotLookahead = 4;
 #pragma omp parallel num_threads(t_count)
   {
     const int tid = omp_get_thread_num();
@@ -317,31 +318,39 @@ void Simulation::compute_forces(double history_dt_s) {
     TouchingPairs& pairs = touching_pairs_[tid];
     for (std::uint32_t block = b0; block < b1; block += kRowsPerBlock) {
       const std::uint32_t block_end = std::min<std::uint32_t>(block + kRowsPerBlock, b1);
-      const std::size_t block_pairs = pairs.collect(p, rows, partner, block, block_end, history_);
+      const std::size_t block_pairs = pairs.collect(p, rows, partner, owner, block, block_end, history_);
       pp_contacts += block_pairs;
       pairs.evaluate(p, materials_, models, history_, dt, ledger_on);
-      std::size_t c = 0;
-      for (std::uint32_t i = block; i < block_end; ++i) {
-        Vec3 fi{};
-        Vec3 ti{};
-        if (!faces_.empty()) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
-        if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
-        for (; c < block_pairs && pairs.first(c) == i; ++c) {
-          if (ledger_on) ledger->add(pairs.absorbed(c));
-          const Vec3 f = pairs.force_on_first(c);
-          fi += f;
-          ti += pairs.torque_on_first(c);
-          const std::uint32_t j = pairs.second(c);
-          if (j < b1) {
-            p.force[j] -= f;
-            p.torque[j] += pairs.torque_on_second(c);
-          } else {
-            spill_f[j - b1] -= f;
-            spill_t[j - b1] += pairs.torque_on_second(c);
-          }
+      if (!faces_.empty() || n_meshes > 0) {
+        for (std::uint32_t i = block; i < block_end; ++i) {
+          Vec3 fi{};
+          Vec3 ti{};
+          // Most spheres are out of every face's reach: the test here spares them the call.
+          if (walls_in_reach(i)) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
+          // A wall contact's first load is its slot, far from the last one read: have it on the way.
+          if (i + kSlotLookahead < block_end && walls_in_reach(i + kSlotLookahead))
+            __builtin_prefetch(&p.wall_slots[(i + kSlotLookahead) * kWallSlots], 1);
+          if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
+          p.force[i] += fi;
+          p.torque[i] += ti;
         }
-        p.force[i] += fi;
-        p.torque[i] += ti;
+      }
+      // One loop over the block's pairs, not one per row: rows are a few pairs long, and the
+      // end of each was a mispredicted branch. Sums go in list order, so they are reproducible.
+      for (std::size_t c = 0; c < block_pairs; ++c) {
+        if (ledger_on) ledger->add(pairs.absorbed(c));
+        const std::uint32_t i = pairs.first(c);
+        const Vec3 f = pairs.force_on_first(c);
+        p.force[i] += f;
+        p.torque[i] += pairs.torque_on_first(c);
+        const std::uint32_t j = pairs.second(c);
+        if (j < b1) {
+          p.force[j] -= f;
+          p.torque[j] += pairs.torque_on_second(c);
+        } else {
+          spill_f[j - b1] -= f;
+          spill_t[j - b1] += pairs.torque_on_second(c);
+        }
       }
     }
     thread_counts_[tid * 3 + 0] = pp_contacts;

@@ -170,6 +170,7 @@ void TouchingPairs::reserve(std::size_t pairs) {
 
 std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
                                    const std::vector<std::uint32_t>& partner,
+                                   const std::vector<std::uint32_t>& owner,
                                    std::uint32_t row_begin, std::uint32_t row_stop,
                                    ContactHistoryStore& history) {
   reserve(rows[row_stop] - rows[row_begin]);
@@ -179,6 +180,7 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
   const double* __restrict radius = p.radius.data();
   const std::uint32_t* __restrict row = rows.data();
   const std::uint32_t* __restrict partner_of = partner.data();
+  const std::uint32_t* __restrict owner_of = owner.data();
   PairHistory* __restrict state = history.states().data();
   Vec3* __restrict rolling = history.rolling().empty() ? nullptr : history.rolling().data();
   std::uint8_t* __restrict live = history.active().data();
@@ -186,13 +188,15 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
   std::uint32_t* __restrict first = first_.data();
   std::uint32_t* __restrict second = second_.data();
   std::size_t n = 0;
-  for (std::uint32_t i = row_begin; i < row_stop; ++i) {
-    const Vec3 xi = position[i];
-    const double ri = radius[i];
-    for (std::uint32_t k = row[i]; k < row[i + 1]; ++k) {
+  // One loop over the block's pairs rather than one per row: rows are a few pairs long, and
+  // the end of each was a mispredicted branch.
+  const std::uint32_t k_end = row[row_stop];
+  for (std::uint32_t k = row[row_begin]; k < k_end; ++k) {
+    {
+      const std::uint32_t i = owner_of[k];
       const std::uint32_t j = partner_of[k];
-      const double rsum = ri + radius[j];
-      const bool touching = norm2(position[j] - xi) < rsum * rsum;
+      const double rsum = radius[i] + radius[j];
+      const bool touching = norm2(position[j] - position[i]) < rsum * rsum;
       // Written every time, kept only when touching: no branch on the outcome.
       list_index[n] = k;
       first[n] = i;

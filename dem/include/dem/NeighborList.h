@@ -19,6 +19,8 @@ class NeighborList {
 
   const std::vector<std::uint32_t>& row_start() const { return row_start_; }
   const std::vector<std::uint32_t>& partner() const { return partner_; }
+  // The row (i) of each pair: lets a loop run over a range of pairs without a loop per row.
+  const std::vector<std::uint32_t>& owner() const { return owner_; }
   std::size_t pair_count() const { return partner_.size(); }
   std::size_t memory_bytes() const;
 
@@ -27,6 +29,7 @@ class NeighborList {
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> row_start_;
   std::vector<std::uint32_t> partner_;
+  std::vector<std::uint32_t> owner_;
   std::vector<std::uint32_t> count_;
   std::vector<std::uint32_t> cell_fill_;  // the counting sort's next slot per cell
   std::vector<std::vector<std::uint32_t>> thread_partner_;  // per thread, kept between rebuilds

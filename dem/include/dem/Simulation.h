@@ -191,6 +191,12 @@ class Simulation {
   std::vector<std::uint32_t> face_candidates_;
   std::uint32_t moving_face_bits_ = 0;
   bool check_all_faces_ = false;
+  // Whether sphere i may touch an analytic wall face now (or did at the last evaluation).
+  bool walls_in_reach(std::size_t i) const {
+    return !faces_.empty() &&
+           ((face_candidates_[i] | moving_face_bits_) != 0 || particles_.wall_slot_mask[i] != 0 ||
+            check_all_faces_);
+  }
   void find_face_candidates();
   std::vector<bool> wall_enabled_;
   std::vector<WallLoad> wall_loads_;

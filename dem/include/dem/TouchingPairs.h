@@ -27,10 +27,12 @@ namespace plowshare::dem {
 // One per thread, reused every step; its arrays only grow.
 class alignas(64) TouchingPairs {
  public:
-  // Pass 1 over rows [row_begin, row_stop) of the list (rows, partner): touching pairs are kept
-  // and marked active; pairs that are apart lose their history. Returns the touching count.
+  // Pass 1 over rows [row_begin, row_stop) of the list (rows, partner, owner: the row of each
+  // pair): touching pairs are kept and marked active; pairs that are apart lose their history.
+  // Returns the touching count.
   std::size_t collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
-                      const std::vector<std::uint32_t>& partner, std::uint32_t row_begin,
+                      const std::vector<std::uint32_t>& partner,
+                      const std::vector<std::uint32_t>& owner, std::uint32_t row_begin,
                       std::uint32_t row_stop, ContactHistoryStore& history);
   // Pass 2: the contact law for every collected pair.
   void evaluate(const ParticleStore& p, const MaterialTable& materials,
