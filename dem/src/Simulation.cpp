@@ -324,6 +324,7 @@ void Simulation::rebuild() {
                             keep_rolling, active_threads_);
   reference_position_ = particles_.position;
   find_face_candidates();
+  find_uniform_spheres();
 
   partition_threads();
   const auto& rows = neighbors_.row_start();
@@ -392,6 +393,15 @@ void Simulation::partition_threads() {
     while (i < n && work_before_[i] < target) ++i;
     range_begin_[t] = std::uint32_t(i);
   }
+}
+
+void Simulation::find_uniform_spheres() {
+  const ParticleStore& p = particles_;
+  uniform_spheres_ = {};
+  if (p.size() == 0) return;
+  for (std::size_t i = 1; i < p.size(); ++i)
+    if (p.radius[i] != p.radius[0] || p.mass[i] != p.mass[0]) return;
+  uniform_spheres_ = {true, p.radius[0], p.mass[0]};
 }
 
 void Simulation::find_face_candidates() {

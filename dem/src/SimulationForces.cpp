@@ -320,7 +320,7 @@ void Simulation::compute_forces(double history_dt_s) {
       const std::uint32_t block_end = std::min<std::uint32_t>(block + kRowsPerBlock, b1);
       const std::size_t block_pairs = pairs.collect(p, rows, partner, owner, block, block_end, history_);
       pp_contacts += block_pairs;
-      pairs.evaluate(p, materials_, models, history_, dt, ledger_on);
+      pairs.evaluate(p, materials_, models, history_, dt, ledger_on, uniform_spheres_);
       if (!faces_.empty() || n_meshes > 0) {
         for (std::uint32_t i = block; i < block_end; ++i) {
           Vec3 fi{};

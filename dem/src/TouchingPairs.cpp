@@ -36,11 +36,11 @@ inline void store(double* pack, std::size_t field, std::size_t l, const Vec3& v)
 // that the loop runs as SIMD code. Each line does what the scalar slot function does, in the
 // same order, so that the results are the same bits (the engine is built without contraction
 // into fused multiply-adds); RollingModel and damping are template arguments, as each run has one.
-template <RollingModel kRolling, bool kDamped, bool kOneCoefficientSet>
+template <RollingModel kRolling, bool kDamped, bool kOneCoefficientSet, bool kUniformSpheres>
 void batch_contact_law(double* __restrict packs, std::size_t pack_count,
                        const std::uint32_t* __restrict pair_index,
                        const PairCoefficients* __restrict table, bool wait_collision_time,
-                       double dt_s) {
+                       double dt_s, UniformSpheres uniform) {
   for (std::size_t pk = 0; pk < pack_count; ++pk) {
     double* __restrict pack = packs + pk * kPackDoubles;
     const std::uint32_t* __restrict pack_pairs = pair_index + pk * kPack;
@@ -51,10 +51,12 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
       // One set of coefficients for the whole block: loaded once rather than per lane.
       const PairCoefficients& cc = kOneCoefficientSet ? table[0] : table[pack_pairs[l]];
       const Vec3 d = load(pack, kDx, l);
-      const double ri = pack[kRi * kPack + l];
-      const double rj = pack[kRj * kPack + l];
-      const double mi = pack[kMi * kPack + l];
-      const double mj = pack[kMj * kPack + l];
+      // Spheres all alike: their radius and mass are the same values for every lane (the
+      // same bits), not loaded from the pack.
+      const double ri = kUniformSpheres ? uniform.radius_m : pack[kRi * kPack + l];
+      const double rj = kUniformSpheres ? uniform.radius_m : pack[kRj * kPack + l];
+      const double mi = kUniformSpheres ? uniform.mass_kg : pack[kMi * kPack + l];
+      const double mj = kUniformSpheres ? uniform.mass_kg : pack[kMj * kPack + l];
       // Geometry, as the pair loop builds ContactGeometry.
       const double dist = std::sqrt(norm2(d));
       const double rsum = ri + rj;
@@ -140,17 +142,19 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
 }
 
 using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*, bool,
-                          double);
+                          double, UniformSpheres);
 
-template <RollingModel kRolling, bool kOneCoefficientSet>
+template <RollingModel kRolling, bool kOneCoefficientSet, bool kUniformSpheres>
 BatchLaw batch_law_for(bool damped) {
-  return damped ? &batch_contact_law<kRolling, true, kOneCoefficientSet>
-                : &batch_contact_law<kRolling, false, kOneCoefficientSet>;
+  return damped ? &batch_contact_law<kRolling, true, kOneCoefficientSet, kUniformSpheres>
+                : &batch_contact_law<kRolling, false, kOneCoefficientSet, kUniformSpheres>;
 }
 
 template <RollingModel kRolling>
-BatchLaw batch_law_for(bool damped, bool one_set) {
-  return one_set ? batch_law_for<kRolling, true>(damped) : batch_law_for<kRolling, false>(damped);
+BatchLaw batch_law_for(bool damped, bool one_set, bool uniform) {
+  if (uniform)
+    return one_set ? batch_law_for<kRolling, true, true>(damped) : batch_law_for<kRolling, false, true>(damped);
+  return one_set ? batch_law_for<kRolling, true, false>(damped) : batch_law_for<kRolling, false, false>(damped);
 }
 
 }  // namespace
@@ -225,10 +229,10 @@ bool TouchingPairs::batch_kernel_covers(const ContactModelSettings& models, bool
 
 void TouchingPairs::evaluate(const ParticleStore& p, const MaterialTable& materials,
                              const ContactModelSettings& models, ContactHistoryStore& history,
-                             double dt_s, bool ledger) {
+                             double dt_s, bool ledger, UniformSpheres uniform) {
   if (count_ == 0) return;  // the batch kernel pads its last pack with the last contact
   if (batch_kernel_covers(models, ledger))
-    evaluate_batch(p, materials, models, history, dt_s);
+    evaluate_batch(p, materials, models, history, dt_s, uniform);
   else
     evaluate_scalar(p, materials, models, history, dt_s, ledger);
 }
@@ -273,7 +277,7 @@ void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable&
 
 void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
                                    const ContactModelSettings& models, ContactHistoryStore& history,
-                                   double dt_s) {
+                                   double dt_s, UniformSpheres uniform) {
   double* __restrict packs = packs_.data();
   const unsigned material_count = materials.size();
   const Vec3* __restrict position = p.position.data();
@@ -295,10 +299,12 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     double* pack = packs + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;
     store(pack, kDx, l, position[j] - position[i]);
-    pack[kRi * kPack + l] = radius[i];
-    pack[kRj * kPack + l] = radius[j];
-    pack[kMi * kPack + l] = mass[i];
-    pack[kMj * kPack + l] = mass[j];
+    if (!uniform.alike) {
+      pack[kRi * kPack + l] = radius[i];
+      pack[kRj * kPack + l] = radius[j];
+      pack[kMi * kPack + l] = mass[i];
+      pack[kMj * kPack + l] = mass[j];
+    }
     store(pack, kVix, l, velocity[i]);
     store(pack, kVjx, l, velocity[j]);
     store(pack, kWix, l, omega[i]);
@@ -320,14 +326,15 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   // Every pair of the block of one material pair (one particle material in the run, or a
   // block inside one phase of a mixture; the walls' materials count in the table's size, so the
   // size alone does not tell): the law takes that pair's coefficients as the whole table.
-  BatchLaw law = batch_law_for<RollingModel::none>(damped, one_set);
+  const bool same = uniform.alike;
+  BatchLaw law = batch_law_for<RollingModel::none>(damped, one_set, same);
   if (models.rolling == RollingModel::constant_torque)
-    law = batch_law_for<RollingModel::constant_torque>(damped, one_set);
+    law = batch_law_for<RollingModel::constant_torque>(damped, one_set, same);
   else if (models.rolling == RollingModel::cdt)
-    law = batch_law_for<RollingModel::cdt>(damped, one_set);
+    law = batch_law_for<RollingModel::cdt>(damped, one_set, same);
   const PairCoefficients* table = materials.particle_pair_table();
   law(packs, pack_count, pair_coefficients_.data(), one_set ? table + pair_coefficients_[0] : table,
-      models.constant_torque.wait_collision_time, dt_s);
+      models.constant_torque.wait_collision_time, dt_s, uniform);
   for (std::size_t c = 0; c < count_; ++c) {
     const double* pack = packs + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;

@@ -22,6 +22,7 @@ struct Combination {
   bool wait_collision_time;
   bool two_materials = true;
   bool second_material_used = true;
+  bool uniform_spheres = false;  // one radius (and one material): the kernel's alike-spheres path
 };
 
 // gtest prints the parameter of a failed test by this.
@@ -67,6 +68,9 @@ TEST_P(BatchKernel, GivesTheScalarKernelsBits) {
     if (c.second_material_used)
       for (std::size_t k = 0; k < s.particles.size(); k += 3) s.particles[k].material = 1;
   }
+  // Shrunk to the smallest radius of the fill, so that no two spheres start overlapping.
+  if (c.uniform_spheres)
+    for (ParticleSpec& sphere : s.particles) sphere.radius_m = 0.8e-3;
   // Random velocities of up to 0.6 m/s per axis: the spheres collide from the first steps on,
   // rather than only where they land after falling (3000 steps are a few milliseconds).
   std::mt19937 random(7);
@@ -105,7 +109,13 @@ INSTANTIATE_TEST_SUITE_P(
         // Two in the table, one in use (as in the plowshare cell, whose second is the steel of
         // the walls): the kernel takes the one-set path with that pair's coefficients.
         Combination{"SecondMaterialUnused", RollingModel::constant_torque,
-                    DampingModel::restitution_paper, true, true, false}),
+                    DampingModel::restitution_paper, true, true, false},
+        // Every sphere alike (the box bench, the plowshare cell): radius and mass are not
+        // carried per pair.
+        Combination{"UniformSpheresCdt", RollingModel::cdt, DampingModel::restitution_paper, true,
+                    false, false, true},
+        Combination{"UniformSpheresConstantTorque", RollingModel::constant_torque,
+                    DampingModel::restitution_exact, true, true, false, true}),
     [](const ::testing::TestParamInfo<Combination>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -198,6 +198,9 @@ class Simulation {
             check_all_faces_);
   }
   void find_face_candidates();
+  // Whether every sphere has one radius and one mass (the batch kernel then carries neither).
+  void find_uniform_spheres();
+  UniformSpheres uniform_spheres_;
   std::vector<bool> wall_enabled_;
   std::vector<WallLoad> wall_loads_;
   std::vector<MeshWallGeometry> meshes_;

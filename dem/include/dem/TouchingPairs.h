@@ -25,6 +25,13 @@ namespace plowshare::dem {
 //   3. the caller sums the results into the particles in list order, so the sums are the
 //      same, bit for bit, as those of one pass.
 // One per thread, reused every step; its arrays only grow.
+// Every sphere of the run alike (one radius, one mass): found at each neighbour-list rebuild.
+struct UniformSpheres {
+  bool alike = false;
+  double radius_m = 0.0;
+  double mass_kg = 0.0;
+};
+
 class alignas(64) TouchingPairs {
  public:
   // Pass 1 over rows [row_begin, row_stop) of the list (rows, partner, owner: the row of each
@@ -34,10 +41,11 @@ class alignas(64) TouchingPairs {
                       const std::vector<std::uint32_t>& partner,
                       const std::vector<std::uint32_t>& owner, std::uint32_t row_begin,
                       std::uint32_t row_stop, ContactHistoryStore& history);
-  // Pass 2: the contact law for every collected pair.
+  // Pass 2: the contact law for every collected pair. `uniform` says whether every sphere has
+  // the same radius and mass (and which), so that the batch kernel need not carry them.
   void evaluate(const ParticleStore& p, const MaterialTable& materials,
                 const ContactModelSettings& models, ContactHistoryStore& history, double dt_s,
-                bool ledger);
+                bool ledger, UniformSpheres uniform = {});
   // True when `evaluate` takes the batch kernel for these settings.
   static bool batch_kernel_covers(const ContactModelSettings& models, bool ledger);
 
@@ -79,7 +87,7 @@ class alignas(64) TouchingPairs {
                        double dt_s, bool ledger);
   void evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
                       const ContactModelSettings& models, ContactHistoryStore& history,
-                      double dt_s);
+                      double dt_s, UniformSpheres uniform);
 
   std::vector<std::uint32_t> list_index_;  // k of the pair in the neighbour list
   std::vector<std::uint32_t> first_;       // i
