@@ -323,13 +323,16 @@ void Simulation::compute_forces(double history_dt_s) {
       pairs.evaluate(p, materials_, models, history_, dt, ledger_on, uniform_spheres_);
       if (!faces_.empty() || n_meshes > 0) {
         for (std::uint32_t i = block; i < block_end; ++i) {
-          Vec3 fi{};
-          Vec3 ti{};
-          // Most spheres are out of every face's reach: the test here spares them the call.
-          if (walls_in_reach(i)) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
           // A wall contact's first load is its slot, far from the last one read: have it on the way.
           if (i + kSlotLookahead < block_end && walls_in_reach(i + kSlotLookahead))
             __builtin_prefetch(&p.wall_slots[(i + kSlotLookahead) * kWallSlots], 1);
+          // Most spheres are out of every face's reach: the test here spares them the call and
+          // the addition of a zero (which cannot change a sum that started at +0).
+          const bool walls = walls_in_reach(i);
+          if (!walls && n_meshes == 0) continue;
+          Vec3 fi{};
+          Vec3 ti{};
+          if (walls) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
           if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
           p.force[i] += fi;
           p.torque[i] += ti;
