@@ -360,13 +360,13 @@ void Simulation::compute_forces(double history_dt_s) {
     thread_counts_[tid * 3 + 2] = overflow;
     thread_counts_[tid * 3 + 1] = mesh_overflow;
 #pragma omp barrier
-    // Gather the spilled contributions in thread order: a fixed order for a fixed partition.
-#pragma omp for schedule(static)
-    for (long long kk = 0; kk < (long long)n; ++kk) {
-      const std::uint32_t k = std::uint32_t(kk);
-      for (int s = 0; s < t_count; ++s) {
-        const std::uint32_t lo = range_begin_[s + 1];
-        if (k < lo || k >= spill_end_particle_[s]) continue;
+    // Each thread gathers what the threads before it spilled into its own range, in thread
+    // order (a fixed order for a fixed partition); only the spill ranges are visited.
+    for (int s = 0; s < tid; ++s) {
+      const std::uint32_t lo = range_begin_[s + 1];
+      const std::uint32_t from = std::max(lo, b0);
+      const std::uint32_t to = std::min(spill_end_particle_[s], b1);
+      for (std::uint32_t k = from; k < to; ++k) {
         p.force[k] += spill_force_[spill_begin_[s] + (k - lo)];
         p.torque[k] += spill_torque_[spill_begin_[s] + (k - lo)];
       }

@@ -137,5 +137,46 @@ TEST(EnergyConservationSlow, FrictionlessElasticBedKeepsTotalEnergy) {
   EXPECT_LT(worst / e0, 1e-3);
 }
 
+// Pair forces computed by several threads: contributions a thread makes to spheres beyond its
+// range travel through its spill buffer to the threads that own them. Squeezed spheres in free
+// space (no gravity, no walls): on 1 to 4 threads the forces agree with one thread's to rounding
+// and sum to zero (Newton's third law), so no spill is lost or added twice, whichever threads'
+// ranges a spill reaches.
+TEST(ThreadSplit, PairForcesMatchOneThreadAndSumToZeroOnAnyThreadCount) {
+  auto squeezed = [](int threads) {
+    SimulationSettings s;
+    s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};
+    s.gravity_m_s2 = {};
+    const double r = 1e-3;
+    for (int x = 0; x < 7; ++x)
+      for (int y = 0; y < 7; ++y)
+        for (int z = 0; z < 7; ++z)
+          s.particles.push_back(test::sphere({1.96 * r * x, 1.96 * r * y, 1.96 * r * z}, r,
+                                             {0.01 * (x - 3), 0.02 * (y - 3), -0.01 * z}));
+    s.time_step_s = 2e-7;
+    s.threads = threads;
+    s.min_particles_per_thread = 1;
+    Simulation sim = test::make_simulation(s);
+    sim.run_steps(5);
+    return test::by_id(sim.particles(), sim.particles().force);
+  };
+  const std::vector<Vec3> one = squeezed(1);
+  double largest = 0.0;
+  for (const Vec3& f : one) largest = std::max(largest, std::sqrt(norm2(f)));
+  ASSERT_GT(largest, 0.01);  // the spheres do press on each other (Hertz: about 0.04 N a pair)
+  for (int threads : {2, 3, 4}) {
+    const std::vector<Vec3> split = squeezed(threads);
+    ASSERT_EQ(split.size(), one.size());
+    double worst = 0.0;
+    Vec3 total{};
+    for (std::size_t k = 0; k < one.size(); ++k) {
+      worst = std::max(worst, std::sqrt(norm2(split[k] - one[k])));
+      total += split[k];
+    }
+    EXPECT_LT(worst, 1e-9 * largest) << threads << " threads";
+    EXPECT_LT(std::sqrt(norm2(total)), 1e-9 * largest) << threads << " threads";
+  }
+}
+
 }  // namespace
 }  // namespace plowshare::dem
