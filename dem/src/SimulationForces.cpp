@@ -235,7 +235,6 @@ void Simulation::update_mesh_kinematics(double t_now) {
 void Simulation::compute_forces(double history_dt_s) {
   history_dt_s_ = history_dt_s;
   ParticleStore& p = particles_;
-  const std::size_t n = p.size();
   const std::size_t n_walls = settings_.walls.size();
   const double t_now = time_s();
   for (std::size_t w = 0; w < n_walls; ++w) {
@@ -290,7 +289,6 @@ void Simulation::compute_forces(double history_dt_s) {
   const double dt = history_dt_s;
   touching_pairs_.resize(std::size_t(t_count));
 
-  constexpr std::uint32_t kSlotLookahead = 4;
 #pragma omp parallel num_threads(t_count)
   {
     const int tid = omp_get_thread_num();
@@ -323,9 +321,6 @@ void Simulation::compute_forces(double history_dt_s) {
       pairs.evaluate(p, materials_, models, history_, dt, ledger_on, uniform_spheres_);
       if (!faces_.empty() || n_meshes > 0) {
         for (std::uint32_t i = block; i < block_end; ++i) {
-          // A wall contact's first load is its slot, far from the last one read: have it on the way.
-          if (i + kSlotLookahead < block_end && walls_in_reach(i + kSlotLookahead))
-            __builtin_prefetch(&p.wall_slots[(i + kSlotLookahead) * kWallSlots], 1);
           // Most spheres are out of every face's reach: the test here spares them the call and
           // the addition of a zero (which cannot change a sum that started at +0).
           const bool walls = walls_in_reach(i);

@@ -196,25 +196,23 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
   // the end of each was a mispredicted branch.
   const std::uint32_t k_end = row[row_stop];
   for (std::uint32_t k = row[row_begin]; k < k_end; ++k) {
-    {
-      const std::uint32_t i = owner_of[k];
-      const std::uint32_t j = partner_of[k];
-      const double rsum = radius[i] + radius[j];
-      const bool touching = norm2(position[j] - position[i]) < rsum * rsum;
-      // Written every time, kept only when touching: no branch on the outcome.
-      list_index[n] = k;
-      first[n] = i;
-      second[n] = j;
-      n += touching ? 1 : 0;
-      // Rarely true, and one branch: the outcome of the distance test alone is a coin toss.
-      if (live[k] & !touching) {
-        state[k] = {};
-        if (rolling) rolling[k] = {};
-      }
-      live[k] = touching ? 1 : 0;
-      // The history array is larger than the caches: have its line on the way for pass 2.
-      __builtin_prefetch(&state[k], 1);
+    const std::uint32_t i = owner_of[k];
+    const std::uint32_t j = partner_of[k];
+    const double rsum = radius[i] + radius[j];
+    const bool touching = norm2(position[j] - position[i]) < rsum * rsum;
+    // Written every time, kept only when touching: no branch on the outcome.
+    list_index[n] = k;
+    first[n] = i;
+    second[n] = j;
+    n += touching ? 1 : 0;
+    // Rarely true, and one branch: the outcome of the distance test alone is a coin toss.
+    if (live[k] & !touching) {
+      state[k] = {};
+      if (rolling) rolling[k] = {};
     }
+    live[k] = touching ? 1 : 0;
+    // The history array is larger than the caches: have its line on the way for pass 2.
+    __builtin_prefetch(&state[k], 1);
   }
   count_ = n;
   return n;

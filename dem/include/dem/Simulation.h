@@ -191,11 +191,11 @@ class Simulation {
   std::vector<std::uint32_t> face_candidates_;
   std::uint32_t moving_face_bits_ = 0;
   bool check_all_faces_ = false;
-  // Whether sphere i may touch an analytic wall face now (or did at the last evaluation).
+  // Whether sphere i may touch an analytic wall face now (or did at the last evaluation);
+  // without faces, every candidate set and slot mask is empty.
   bool walls_in_reach(std::size_t i) const {
-    return !faces_.empty() &&
-           ((face_candidates_[i] | moving_face_bits_) != 0 || particles_.wall_slot_mask[i] != 0 ||
-            check_all_faces_);
+    return (face_candidates_[i] | moving_face_bits_) != 0 || particles_.wall_slot_mask[i] != 0 ||
+           check_all_faces_;
   }
   void find_face_candidates();
   // Whether every sphere has one radius and one mass (the batch kernel then carries neither).

@@ -11,6 +11,13 @@
 
 namespace plowshare::dem {
 
+// Every sphere of the run alike (one radius, one mass): found at each neighbour-list rebuild.
+struct UniformSpheres {
+  bool alike = false;
+  double radius_m = 0.0;
+  double mass_kg = 0.0;
+};
+
 // The sphere-pair contacts of a block of neighbour-list rows, taken in passes so that the
 // contact law runs over touching pairs only, as one loop without branches that the compiler
 // turns into SIMD code (about half the pairs of a Verlet list are apart, and the one-pass loop
@@ -25,13 +32,6 @@ namespace plowshare::dem {
 //   3. the caller sums the results into the particles in list order, so the sums are the
 //      same, bit for bit, as those of one pass.
 // One per thread, reused every step; its arrays only grow.
-// Every sphere of the run alike (one radius, one mass): found at each neighbour-list rebuild.
-struct UniformSpheres {
-  bool alike = false;
-  double radius_m = 0.0;
-  double mass_kg = 0.0;
-};
-
 class alignas(64) TouchingPairs {
  public:
   // Pass 1 over rows [row_begin, row_stop) of the list (rows, partner, owner: the row of each
