@@ -316,7 +316,8 @@ void Simulation::compute_forces(double history_dt_s) {
     TouchingPairs& pairs = touching_pairs_[tid];
     for (std::uint32_t block = b0; block < b1; block += kRowsPerBlock) {
       const std::uint32_t block_end = std::min<std::uint32_t>(block + kRowsPerBlock, b1);
-      const std::size_t block_pairs = pairs.collect(p, rows, partner, owner, block, block_end, history_);
+      const std::size_t block_pairs = pairs.collect(p, rows, partner, owner, block, block_end, history_,
+                                                    uniform_spheres_);
       pp_contacts += block_pairs;
       pairs.evaluate(p, materials_, models, history_, dt, ledger_on, uniform_spheres_);
       if (!faces_.empty() || n_meshes > 0) {

@@ -1,6 +1,10 @@
 #include "dem/TouchingPairs.h"
 
 #include <cmath>
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define PLOWSHARE_PACK_TRANSPOSE 1
+#endif
 
 #include "dem/ContactKernel.h"
 #include "dem/HertzNormal.h"
@@ -32,6 +36,61 @@ inline void store(double* pack, std::size_t field, std::size_t l, const Vec3& v)
   pack[(field + 1) * kPack + l] = v.y;
   pack[(field + 2) * kPack + l] = v.z;
 }
+#ifdef PLOWSHARE_PACK_TRANSPOSE
+// Moving a whole pack's inputs in and its histories out lane by lane takes two scalar memory
+// operations per double; with AVX-512, eight contacts' vectors go instead as eight 4-double rows
+// turned into four 8-double columns with shuffles, and back. Data movement only: the bits are
+// those of the scalar copy.
+struct Columns {
+  __m512d x, y, z, w;
+};
+inline __m512i columns_lo() { return _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0); }
+inline __m512i columns_hi() { return _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2); }
+inline Columns to_columns(const __m256d (&r)[kPack]) {
+  const __m512d z0 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[0]), r[4], 1);
+  const __m512d z1 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[1]), r[5], 1);
+  const __m512d z2 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[2]), r[6], 1);
+  const __m512d z3 = _mm512_insertf64x4(_mm512_castpd256_pd512(r[3]), r[7], 1);
+  const __m512d t0 = _mm512_unpacklo_pd(z0, z1);  // x0 x1 z0 z1 | x4 x5 z4 z5
+  const __m512d t1 = _mm512_unpackhi_pd(z0, z1);  // y0 y1 w0 w1 | y4 y5 w4 w5
+  const __m512d t2 = _mm512_unpacklo_pd(z2, z3);  // x2 x3 z2 z3 | x6 x7 z6 z7
+  const __m512d t3 = _mm512_unpackhi_pd(z2, z3);  // y2 y3 w2 w3 | y6 y7 w6 w7
+  return {_mm512_permutex2var_pd(t0, columns_lo(), t2), _mm512_permutex2var_pd(t1, columns_lo(), t3),
+          _mm512_permutex2var_pd(t0, columns_hi(), t2), _mm512_permutex2var_pd(t1, columns_hi(), t3)};
+}
+inline void to_rows(const Columns& c, __m256d (&r)[kPack]) {
+  const __m512d t0 = _mm512_permutex2var_pd(c.x, columns_lo(), c.z);
+  const __m512d t2 = _mm512_permutex2var_pd(c.x, columns_hi(), c.z);
+  const __m512d t1 = _mm512_permutex2var_pd(c.y, columns_lo(), c.w);
+  const __m512d t3 = _mm512_permutex2var_pd(c.y, columns_hi(), c.w);
+  const __m512d z0 = _mm512_unpacklo_pd(t0, t1), z1 = _mm512_unpackhi_pd(t0, t1);
+  const __m512d z2 = _mm512_unpacklo_pd(t2, t3), z3 = _mm512_unpackhi_pd(t2, t3);
+  r[0] = _mm512_castpd512_pd256(z0);
+  r[4] = _mm512_extractf64x4_pd(z0, 1);
+  r[1] = _mm512_castpd512_pd256(z1);
+  r[5] = _mm512_extractf64x4_pd(z1, 1);
+  r[2] = _mm512_castpd512_pd256(z2);
+  r[6] = _mm512_extractf64x4_pd(z2, 1);
+  r[3] = _mm512_castpd512_pd256(z3);
+  r[7] = _mm512_extractf64x4_pd(z3, 1);
+}
+// The vectors of eight particles as columns (the fourth double past each Vec3 masked off: the
+// last particle's vector ends the array).
+inline Columns vector_columns(const Vec3* __restrict v, const std::uint32_t* __restrict index) {
+  __m256d r[kPack];
+  for (std::size_t l = 0; l < kPack; ++l) r[l] = _mm256_maskz_loadu_pd(0x7, &v[index[l]].x);
+  return to_columns(r);
+}
+inline void store_columns3(double* pack, std::size_t field, const __m512d& x, const __m512d& y,
+                           const __m512d& z) {
+  _mm512_storeu_pd(pack + field * kPack, x);
+  _mm512_storeu_pd(pack + (field + 1) * kPack, y);
+  _mm512_storeu_pd(pack + (field + 2) * kPack, z);
+}
+static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
+static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
+#endif
+
 // The contact law of ContactKernel.h for sphere pairs, with its branches written as selects so
 // that the loop runs as SIMD code. Each line does what the scalar slot function does, in the
 // same order, so that the results are the same bits (the engine is built without contraction
@@ -176,7 +235,19 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
                                    const std::vector<std::uint32_t>& partner,
                                    const std::vector<std::uint32_t>& owner,
                                    std::uint32_t row_begin, std::uint32_t row_stop,
-                                   ContactHistoryStore& history) {
+                                   ContactHistoryStore& history, UniformSpheres uniform) {
+  return uniform.alike
+             ? collect_rows<true>(p, rows, partner, owner, row_begin, row_stop, history, uniform)
+             : collect_rows<false>(p, rows, partner, owner, row_begin, row_stop, history, uniform);
+}
+
+template <bool kUniformSpheres>
+std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
+                                        const std::vector<std::uint32_t>& rows,
+                                        const std::vector<std::uint32_t>& partner,
+                                        const std::vector<std::uint32_t>& owner,
+                                        std::uint32_t row_begin, std::uint32_t row_stop,
+                                        ContactHistoryStore& history, UniformSpheres uniform) {
   reserve(rows[row_stop] - rows[row_begin]);
   // Raw pointers in locals: the byte stores to `active` may alias anything in memory, and the
   // vectors' own pointers would otherwise be reloaded after each of them.
@@ -198,7 +269,8 @@ std::size_t TouchingPairs::collect(const ParticleStore& p, const std::vector<std
   for (std::uint32_t k = row[row_begin]; k < k_end; ++k) {
     const std::uint32_t i = owner_of[k];
     const std::uint32_t j = partner_of[k];
-    const double rsum = radius[i] + radius[j];
+    // Spheres all alike: the same sum, bit for bit, without the two loads.
+    const double rsum = kUniformSpheres ? uniform.radius_m + uniform.radius_m : radius[i] + radius[j];
     const bool touching = norm2(position[j] - position[i]) < rsum * rsum;
     // Written every time, kept only when touching: no branch on the outcome.
     list_index[n] = k;
@@ -291,7 +363,47 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   std::uint32_t* __restrict pair_coefficients = pair_coefficients_.data();
   const std::size_t count = count_;
   bool one_set = true;
-  for (std::size_t c = 0; c < count; ++c) {
+  std::size_t c_begin = 0;
+#ifdef PLOWSHARE_PACK_TRANSPOSE
+  // Whole packs by columns; radius, mass and coefficients lane by lane.
+  for (; c_begin + kPack <= count; c_begin += kPack) {
+    double* pack = packs + (c_begin / kPack) * kPackDoubles;
+    const std::uint32_t* pi = first + c_begin;
+    const std::uint32_t* pj = second + c_begin;
+    const Columns xi = vector_columns(position, pi);
+    const Columns xj = vector_columns(position, pj);
+    store_columns3(pack, kDx, _mm512_sub_pd(xj.x, xi.x), _mm512_sub_pd(xj.y, xi.y),
+                   _mm512_sub_pd(xj.z, xi.z));
+    const Columns vi = vector_columns(velocity, pi);
+    store_columns3(pack, kVix, vi.x, vi.y, vi.z);
+    const Columns vj = vector_columns(velocity, pj);
+    store_columns3(pack, kVjx, vj.x, vj.y, vj.z);
+    const Columns wi = vector_columns(omega, pi);
+    store_columns3(pack, kWix, wi.x, wi.y, wi.z);
+    const Columns wj = vector_columns(omega, pj);
+    store_columns3(pack, kWjx, wj.x, wj.y, wj.z);
+    __m256d h[kPack];
+    for (std::size_t l = 0; l < kPack; ++l)
+      h[l] = _mm256_load_pd(&state[list_index[c_begin + l]].tangential_m.x);
+    const Columns hc = to_columns(h);
+    store_columns3(pack, kTx, hc.x, hc.y, hc.z);
+    _mm512_storeu_pd(pack + kAge * kPack, hc.w);
+    for (std::size_t l = 0; l < kPack; ++l) {
+      const std::size_t c = c_begin + l;
+      const std::uint32_t i = pi[l];
+      const std::uint32_t j = pj[l];
+      if (!uniform.alike) {
+        pack[kRi * kPack + l] = radius[i];
+        pack[kRj * kPack + l] = radius[j];
+        pack[kMi * kPack + l] = mass[i];
+        pack[kMj * kPack + l] = mass[j];
+      }
+      pair_coefficients[c] = material[i] * material_count + material[j];
+      one_set &= pair_coefficients[c] == pair_coefficients[0];
+    }
+  }
+#endif
+  for (std::size_t c = c_begin; c < count; ++c) {
     const std::uint32_t i = first[c];
     const std::uint32_t j = second[c];
     double* pack = packs + (c / kPack) * kPackDoubles;
@@ -333,7 +445,19 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const PairCoefficients* table = materials.particle_pair_table();
   law(packs, pack_count, pair_coefficients_.data(), one_set ? table + pair_coefficients_[0] : table,
       models.constant_torque.wait_collision_time, dt_s, uniform);
-  for (std::size_t c = 0; c < count_; ++c) {
+  std::size_t c_written = 0;
+#ifdef PLOWSHARE_PACK_TRANSPOSE
+  for (; c_written + kPack <= count_; c_written += kPack) {
+    const double* pack = packs + (c_written / kPack) * kPackDoubles;
+    const Columns hc{_mm512_loadu_pd(pack + kTx * kPack), _mm512_loadu_pd(pack + kTy * kPack),
+                     _mm512_loadu_pd(pack + kTz * kPack), _mm512_loadu_pd(pack + kAge * kPack)};
+    __m256d h[kPack];
+    to_rows(hc, h);
+    for (std::size_t l = 0; l < kPack; ++l)
+      _mm256_store_pd(&state[list_index[c_written + l]].tangential_m.x, h[l]);
+  }
+#endif
+  for (std::size_t c = c_written; c < count_; ++c) {
     const double* pack = packs + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;
     PairHistory& s = state[list_index_[c]];

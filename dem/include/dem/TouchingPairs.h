@@ -36,11 +36,12 @@ class alignas(64) TouchingPairs {
  public:
   // Pass 1 over rows [row_begin, row_stop) of the list (rows, partner, owner: the row of each
   // pair): touching pairs are kept and marked active; pairs that are apart lose their history.
-  // Returns the touching count.
+  // Returns the touching count. `uniform` as for `evaluate`.
   std::size_t collect(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
                       const std::vector<std::uint32_t>& partner,
                       const std::vector<std::uint32_t>& owner, std::uint32_t row_begin,
-                      std::uint32_t row_stop, ContactHistoryStore& history);
+                      std::uint32_t row_stop, ContactHistoryStore& history,
+                      UniformSpheres uniform = {});
   // Pass 2: the contact law for every collected pair. `uniform` says whether every sphere has
   // the same radius and mass (and which), so that the batch kernel need not carry them.
   void evaluate(const ParticleStore& p, const MaterialTable& materials,
@@ -82,6 +83,12 @@ class alignas(64) TouchingPairs {
  private:
   const double* pack_of(std::size_t c) const { return packs_.data() + (c / kPack) * kPackDoubles; }
   void reserve(std::size_t pairs);
+  template <bool kUniformSpheres>
+  std::size_t collect_rows(const ParticleStore& p, const std::vector<std::uint32_t>& rows,
+                           const std::vector<std::uint32_t>& partner,
+                           const std::vector<std::uint32_t>& owner, std::uint32_t row_begin,
+                           std::uint32_t row_stop, ContactHistoryStore& history,
+                           UniformSpheres uniform);
   void evaluate_scalar(const ParticleStore& p, const MaterialTable& materials,
                        const ContactModelSettings& models, ContactHistoryStore& history,
                        double dt_s, bool ledger);
