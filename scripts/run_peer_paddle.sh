@@ -4,7 +4,8 @@
 # writes the bed, blade and numbers; LIGGGHTS then runs bench/peer/paddle.in from that bed.
 #   bash scripts/setup.sh --peer && bash scripts/build.sh
 #   bash scripts/run_peer_paddle.sh [N=20000] [timed_steps=1000] [WORK_DIR]
-# Prints one line per engine and thread/rank count: particle-steps per second.
+# Prints one line per engine and thread/rank count: particle-steps per second. One-rank and
+# one-thread runs of both engines on one core (PEER_CORE, see peer_liggghts.sh).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 n="${1:-20000}"
@@ -13,7 +14,8 @@ work="${3:-$root/out/peer_paddle_$n}"
 source "$root/scripts/peer_liggghts.sh"
 require_liggghts run_peer_paddle.sh
 mkdir -p "$work"
-"$root/build/release/bench/dem_paddle_bench" "$n" spheres "$steps" 1,2 0.3 "$work"
+OMP_PLACES="$(our_places)" OMP_PROC_BIND=close \
+  "$root/build/release/bench/dem_paddle_bench" "$n" spheres "$steps" 1,2 0.3 "$work"
 cp "$root/bench/peer/paddle.in" "$work/paddle.in"
 cd "$work"
 for np in 1 2; do
