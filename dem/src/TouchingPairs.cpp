@@ -1,9 +1,13 @@
 #include "dem/TouchingPairs.h"
 
 #include <cmath>
+#include <cstring>
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 #include <immintrin.h>
 #define PLOWSHARE_PACK_TRANSPOSE 1
+#if defined(__AVX512BW__)
+#define PLOWSHARE_COLLECT_SIMD 1
+#endif
 #endif
 
 #include "dem/ContactKernel.h"
@@ -266,7 +270,44 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
   // One loop over the block's pairs rather than one per row: rows are a few pairs long, and
   // the end of each was a mispredicted branch.
   const std::uint32_t k_end = row[row_stop];
-  for (std::uint32_t k = row[row_begin]; k < k_end; ++k) {
+  std::uint32_t k = row[row_begin];
+#ifdef PLOWSHARE_COLLECT_SIMD
+  // Spheres all alike, eight list pairs at a time: the distance test on columns of positions
+  // (the same operations per lane, so the same outcomes) and the touching ones compressed into
+  // place. Pairs left apart that were touching lose their history as below.
+  if constexpr (kUniformSpheres) {
+    const double rsum = uniform.radius_m + uniform.radius_m;
+    const __m512d reach2 = _mm512_set1_pd(rsum * rsum);
+    const __m256i lane_offset = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    for (; k + kPack <= k_end; k += kPack) {
+      const Columns xi = vector_columns(position, owner_of + k);
+      const Columns xj = vector_columns(position, partner_of + k);
+      const __m512d dx = _mm512_sub_pd(xj.x, xi.x);
+      const __m512d dy = _mm512_sub_pd(xj.y, xi.y);
+      const __m512d dz = _mm512_sub_pd(xj.z, xi.z);
+      const __m512d d2 = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)),
+                                       _mm512_mul_pd(dz, dz));
+      const __mmask8 touching = _mm512_cmp_pd_mask(d2, reach2, _CMP_LT_OQ);
+      const __m256i kk = _mm256_add_epi32(_mm256_set1_epi32(int(k)), lane_offset);
+      const __m256i ii = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(owner_of + k));
+      const __m256i jj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner_of + k));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(list_index + n), _mm256_maskz_compress_epi32(touching, kk));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(first + n), _mm256_maskz_compress_epi32(touching, ii));
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(second + n), _mm256_maskz_compress_epi32(touching, jj));
+      n += std::size_t(__builtin_popcount(touching));
+      const __m128i was = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(live + k));
+      for (unsigned lost = _mm_test_epi8_mask(was, was) & ~unsigned(touching) & 0xffu; lost != 0;
+           lost &= lost - 1) {
+        const std::uint32_t kl = k + std::uint32_t(__builtin_ctz(lost));
+        state[kl] = {};
+        if (rolling) rolling[kl] = {};
+      }
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(live + k), _mm_maskz_set1_epi8(touching, 1));
+      for (std::size_t l = 0; l < kPack; l += 2) __builtin_prefetch(&state[k + l], 1);
+    }
+  }
+#endif
+  for (; k < k_end; ++k) {
     const std::uint32_t i = owner_of[k];
     const std::uint32_t j = partner_of[k];
     // Spheres all alike: the same sum, bit for bit, without the two loads.
