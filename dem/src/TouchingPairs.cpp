@@ -1,9 +1,12 @@
 #include "dem/TouchingPairs.h"
 
 #include <cmath>
-#include <cstring>
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 #include <immintrin.h>
+// GCC 12 warns that the undefined pass-through operand inside its own AVX-512 intrinsics
+// (insertf64x4, unpack) "may be used uninitialized" once they are inlined here: a false
+// positive of the compiler's headers, not of this file.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #define PLOWSHARE_PACK_TRANSPOSE 1
 #if defined(__AVX512BW__)
 #define PLOWSHARE_COLLECT_SIMD 1
