@@ -406,10 +406,9 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const std::uint32_t* __restrict list_index = list_index_.data();
   std::uint32_t* __restrict pair_coefficients = pair_coefficients_.data();
   const std::size_t count = count_;
-  bool one_set = true;
+  // The vectors of each contact: whole packs by columns, the rest lane by lane.
   std::size_t c_begin = 0;
 #ifdef PLOWSHARE_PACK_TRANSPOSE
-  // Whole packs by columns; radius, mass and coefficients lane by lane.
   for (; c_begin + kPack <= count; c_begin += kPack) {
     double* pack = packs + (c_begin / kPack) * kPackDoubles;
     const std::uint32_t* pi = first + c_begin;
@@ -432,19 +431,6 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     const Columns hc = to_columns(h);
     store_columns3(pack, kTx, hc.x, hc.y, hc.z);
     _mm512_storeu_pd(pack + kAge * kPack, hc.w);
-    for (std::size_t l = 0; l < kPack; ++l) {
-      const std::size_t c = c_begin + l;
-      const std::uint32_t i = pi[l];
-      const std::uint32_t j = pj[l];
-      if (!uniform.alike) {
-        pack[kRi * kPack + l] = radius[i];
-        pack[kRj * kPack + l] = radius[j];
-        pack[kMi * kPack + l] = mass[i];
-        pack[kMj * kPack + l] = mass[j];
-      }
-      pair_coefficients[c] = material[i] * material_count + material[j];
-      one_set &= pair_coefficients[c] == pair_coefficients[0];
-    }
   }
 #endif
   for (std::size_t c = c_begin; c < count; ++c) {
@@ -453,12 +439,6 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     double* pack = packs + (c / kPack) * kPackDoubles;
     const std::size_t l = c % kPack;
     store(pack, kDx, l, position[j] - position[i]);
-    if (!uniform.alike) {
-      pack[kRi * kPack + l] = radius[i];
-      pack[kRj * kPack + l] = radius[j];
-      pack[kMi * kPack + l] = mass[i];
-      pack[kMj * kPack + l] = mass[j];
-    }
     store(pack, kVix, l, velocity[i]);
     store(pack, kVjx, l, velocity[j]);
     store(pack, kWix, l, omega[i]);
@@ -466,6 +446,20 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     const PairHistory& s = state[list_index[c]];
     store(pack, kTx, l, s.tangential_m);
     pack[kAge * kPack + l] = s.age_s;
+  }
+  // The scalars of each contact: radius and mass (unless all alike) and the coefficient row.
+  bool one_set = true;
+  for (std::size_t c = 0; c < count; ++c) {
+    const std::uint32_t i = first[c];
+    const std::uint32_t j = second[c];
+    if (!uniform.alike) {
+      double* pack = packs + (c / kPack) * kPackDoubles;
+      const std::size_t l = c % kPack;
+      pack[kRi * kPack + l] = radius[i];
+      pack[kRj * kPack + l] = radius[j];
+      pack[kMi * kPack + l] = mass[i];
+      pack[kMj * kPack + l] = mass[j];
+    }
     pair_coefficients[c] = material[i] * material_count + material[j];
     one_set &= pair_coefficients[c] == pair_coefficients[0];
   }

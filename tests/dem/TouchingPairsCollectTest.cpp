@@ -105,21 +105,22 @@ TEST(TouchingPairsCollect, KeepsTheTouchingPairsInListOrderAndClearsThoseThatPar
   const Bed alike = random_bed(700, true, 3);
   // Enough pairs per block for the eight-at-a-time path, and of both outcomes.
   ASSERT_GT(alike.partner.size(), 700u);
-  std::size_t reset_uniform = 0, reset_general = 0;
-  const PairList uniform = collect_and_check(alike, UniformSpheres{true, 1e-3, 1e-5}, reset_uniform);
-  const PairList general = collect_and_check(alike, UniformSpheres{}, reset_general);
+  std::size_t resets = 0, resets_general = 0;
+  const PairList uniform = collect_and_check(alike, UniformSpheres{true, 1e-3, 1e-5}, resets);
+  const PairList general = collect_and_check(alike, UniformSpheres{}, resets_general);
   EXPECT_EQ(uniform, general);
+  // The bed has both outcomes, and active pairs now apart whose histories must go (the counts
+  // come from the reference, so these check the bed, not the pass).
   EXPECT_GT(uniform.size(), 200u);
   EXPECT_LT(uniform.size(), alike.partner.size());
-  // Some active pairs are apart (their histories must go) and some stay.
-  EXPECT_GT(reset_uniform, 20u);
-  EXPECT_EQ(reset_uniform, reset_general);
+  EXPECT_GT(resets, 20u);
 }
 
 TEST(TouchingPairsCollect, SpheresOfManyRadii) {
   const Bed mixed = random_bed(700, false, 5);
   std::size_t resets = 0;
   const PairList kept = collect_and_check(mixed, UniformSpheres{}, resets);
+  // As above: the bed has cases of each kind.
   EXPECT_GT(kept.size(), 200u);
   EXPECT_GT(resets, 20u);
 }
