@@ -32,6 +32,36 @@ constexpr std::size_t kPack = TouchingPairs::kPack;
 constexpr std::size_t kPackDoubles = TouchingPairs::kPackDoubles;
 using enum TouchingPairs::Lane;
 
+// What pass 2 and the sums after it read of a partner, requested some pairs ahead in pass 1.
+// Partners sit about one layer of cells further on in memory, a stride no hardware prefetcher
+// follows, and in a bed of 100k spheres their lines have left the caches since the last step:
+// bound A/B at 100k, 1.25x on one thread (velocity and spin matter most, then position, then
+// force and torque); at 20k, where the arrays stay cached, no change.
+struct PartnerLines {
+  const Vec3* position;
+  const Vec3* velocity;
+  const Vec3* omega;
+  const Vec3* force;
+  const Vec3* torque;
+
+  explicit PartnerLines(const ParticleStore& p)
+      : position(p.position.data()),
+        velocity(p.velocity.data()),
+        omega(p.omega.data()),
+        force(p.force.data()),
+        torque(p.torque.data()) {}
+  void request(std::uint32_t j) const {
+    __builtin_prefetch(position + j, 0, 3);
+    __builtin_prefetch(velocity + j, 0, 3);
+    __builtin_prefetch(omega + j, 0, 3);
+    __builtin_prefetch(force + j, 1, 3);
+    __builtin_prefetch(torque + j, 1, 3);
+  }
+};
+// Far enough ahead that a line from memory arrives before its use (16 pairs gave 5 % less at
+// 100k, 128 the same as 64).
+constexpr std::uint32_t kPartnerPrefetchPairs = 64;
+
 inline double& lane(double* packs, std::size_t c, std::size_t field) {
   return packs[(c / kPack) * kPackDoubles + field * kPack + c % kPack];
 }
@@ -269,6 +299,9 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
   std::uint32_t* __restrict list_index = list_index_.data();
   std::uint32_t* __restrict first = first_.data();
   std::uint32_t* __restrict second = second_.data();
+  const PartnerLines partner_lines(p);
+  // The list's end, not the block's: the next block's first partners are requested too.
+  const std::uint32_t k_all = rows.back();
   std::size_t n = 0;
   // One loop over the block's pairs rather than one per row: rows are a few pairs long, and
   // the end of each was a mispredicted branch.
@@ -307,6 +340,9 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
       }
       _mm_storel_epi64(reinterpret_cast<__m128i*>(live + k), _mm_maskz_set1_epi8(touching, 1));
       for (std::size_t l = 0; l < kPack; l += 2) __builtin_prefetch(&state[k + l], 1);
+      if (k + kPartnerPrefetchPairs + kPack <= k_all)
+        for (std::size_t l = 0; l < kPack; ++l)
+          partner_lines.request(partner_of[k + kPartnerPrefetchPairs + l]);
     }
   }
 #endif
@@ -329,6 +365,7 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
     live[k] = touching ? 1 : 0;
     // The history array is larger than the caches: have its line on the way for pass 2.
     __builtin_prefetch(&state[k], 1);
+    if (k + kPartnerPrefetchPairs < k_all) partner_lines.request(partner_of[k + kPartnerPrefetchPairs]);
   }
   count_ = n;
   return n;
