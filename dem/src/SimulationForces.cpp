@@ -39,6 +39,29 @@ inline double surface_power_w(const ContactOutput& out, const Vec3& surface_velo
 
 }  // namespace
 
+// The few spheres of a block near a face are scattered through arrays the rest of the step
+// does not read for them (radius, mass and material: the pair passes of spheres all alike skip
+// them) or that hold only wall contacts (the slots); at 100k spheres those lines are out of the
+// caches when the wall pass comes. Asked for before the block's pair passes, they have
+// arrived: bound A/B at 100k 1.06x on one thread (six rounds 1.04-1.07; the slots alone
+// 1.01x, radius, mass and material alone 1.05x, every eighth row's lines without the reach
+// test 1.00x), 1.02x on two; at 20k 0.98-0.99x. Inlined into the block loop: as a call, the
+// registers it clobbers there cost more than it gained (0.99x).
+[[gnu::always_inline]] inline void Simulation::request_wall_lines(std::uint32_t block_begin,
+                                                                  std::uint32_t block_end) const {
+  const ParticleStore& p = particles_;
+  for (std::uint32_t i = block_begin; i < block_end; ++i) {
+    if (!walls_in_reach(i)) continue;
+    const WallContactSlot* slots = &p.wall_slots[std::size_t(i) * kWallSlots];
+    const unsigned in_use = p.wall_slot_mask[i];
+    for (int k = 0; k < kWallSlots; ++k)
+      if (in_use >> k & 1) __builtin_prefetch(slots + k, 1, 3);
+    __builtin_prefetch(&p.radius[i], 0, 3);
+    __builtin_prefetch(&p.mass[i], 0, 3);
+    __builtin_prefetch(&p.material[i], 0, 3);
+  }
+}
+
 void Simulation::evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force,
                                 Vec3* wall_torque, unsigned* wall_count,
                                 std::size_t& overflow, ThreadLedger* ledger) const {
@@ -316,6 +339,7 @@ void Simulation::compute_forces(double history_dt_s) {
     TouchingPairs& pairs = touching_pairs_[tid];
     for (std::uint32_t block = b0; block < b1; block += kRowsPerBlock) {
       const std::uint32_t block_end = std::min<std::uint32_t>(block + kRowsPerBlock, b1);
+      if (!faces_.empty()) request_wall_lines(block, block_end);
       const std::size_t block_pairs = pairs.collect(p, rows, partner, owner, block, block_end, history_,
                                                     uniform_spheres_);
       pp_contacts += block_pairs;

@@ -160,6 +160,8 @@ class Simulation {
       absorbed.rolling_w += c.rolling_w;
     }
   };
+  // Asks for what evaluate_walls will read of the block's spheres within reach of a face.
+  void request_wall_lines(std::uint32_t block_begin, std::uint32_t block_end) const;
   // `ledger` is null when the energy ledger is off.
   void evaluate_walls(std::size_t i, Vec3& f, Vec3& t, Vec3* wall_force, Vec3* wall_torque,
                       unsigned* wall_count, std::size_t& overflow, ThreadLedger* ledger) const;
