@@ -35,8 +35,9 @@ using enum TouchingPairs::Lane;
 // What pass 2 and the sums after it read of a partner, requested some pairs ahead in pass 1.
 // Partners sit about one layer of cells further on in memory, a stride no hardware prefetcher
 // follows, and in a bed of 100k spheres their lines have left the caches since the last step:
-// bound A/B at 100k, 1.25x on one thread (velocity and spin matter most, then position, then
-// force and torque); at 20k, where the arrays stay cached, no change.
+// bound A/B of the box bench (spheres all alike, the vector path) at 100k, 1.20x on one thread
+// and 1.10x on two (velocity and spin matter most, then position, then force and torque); at
+// 20k, where the arrays stay cached, no change. The pair-by-pair path does the same, untimed.
 struct PartnerLines {
   const Vec3* position;
   const Vec3* velocity;
