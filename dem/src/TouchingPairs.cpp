@@ -36,8 +36,9 @@ using enum TouchingPairs::Lane;
 // Partners sit about one layer of cells further on in memory, a stride no hardware prefetcher
 // follows, and in a bed of 100k spheres their lines have left the caches since the last step:
 // bound A/B of the box bench (spheres all alike, the vector path) at 100k, 1.20x on one thread
-// and 1.10x on two (velocity and spin matter most, then position, then force and torque); at
-// 20k, where the arrays stay cached, no change. The pair-by-pair path does the same, untimed.
+// and 1.10x on two (position alone gave 0.90 of that, all but position 0.96, all but force and
+// torque 0.96-0.97); at 20k, where the arrays stay cached, no change. The pair-by-pair path
+// does the same, untimed.
 struct PartnerLines {
   const Vec3* position;
   const Vec3* velocity;
@@ -59,8 +60,8 @@ struct PartnerLines {
     __builtin_prefetch(torque + j, 1, 3);
   }
 };
-// Far enough ahead that a line from memory arrives before its use (16 pairs gave 5 % less at
-// 100k, 128 the same as 64).
+// Far enough ahead that a line from memory arrives before its use (at 100k, 16 pairs ahead gave
+// about 2 % less than 64, 8 pairs 2 % less than 16; 32 and 128 within 1 % of 64).
 constexpr std::uint32_t kPartnerPrefetchPairs = 64;
 
 inline double& lane(double* packs, std::size_t c, std::size_t field) {
