@@ -24,6 +24,7 @@ void ParticleStore::push_back(const ParticleSpec& s, double density_kg_m3, std::
   for (int k = 0; k < kWallSlots; ++k) wall_slots.push_back({});
   wall_slot_mask.push_back(0);
   for (int k = 0; k < kMeshSlots; ++k) mesh_slots.push_back({});
+  mesh_slot_mask.push_back(0);
 }
 
 void ParticleStore::push_back_member(const ParticleSpec& s, std::int32_t body_index,
@@ -113,14 +114,22 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order, int threads
       permute_in_place(id, c);
       permute_in_place(body, c);
       permute_in_place(wall_slot_mask, c);
+      permute_in_place(mesh_slot_mask, c);
     }
   }
+}
+
+void ParticleStore::derive_mesh_slot_mask() {
+  mesh_slot_mask.assign(size(), 0);
+  for (std::size_t i = 0; i < size(); ++i)
+    for (int k = 0; k < kMeshSlots; ++k)
+      if (mesh_slots[i * kMeshSlots + k].mesh >= 0) mesh_slot_mask[i] |= std::uint8_t(1u << k);
 }
 
 std::size_t ParticleStore::memory_bytes() const {
   return position.capacity() * sizeof(Vec3) * 5 + radius.capacity() * sizeof(double) * 4 +
          material.capacity() * sizeof(std::uint32_t) * 4 +
-         wall_slots.capacity() * sizeof(WallContactSlot) + wall_slot_mask.capacity() +
+         wall_slots.capacity() * sizeof(WallContactSlot) + wall_slot_mask.capacity() + mesh_slot_mask.capacity() +
          mesh_slots.capacity() * sizeof(MeshContactSlot);
 }
 

@@ -145,6 +145,7 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   const Vec3 x = p.position[i];
   const double r = p.radius[i];
   MeshContactSlot* slots = const_cast<MeshContactSlot*>(&p.mesh_slots[i * kMeshSlots]);
+  std::uint8_t& in_use = const_cast<std::uint8_t&>(p.mesh_slot_mask[i]);
   std::uint8_t seen = 0;
   auto& query = mesh_scratch_[tid].triangles_in_reach;
   auto& candidates = mesh_scratch_[tid].candidates;
@@ -182,7 +183,7 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
       }
       if (slot < 0) {
         for (int s = 0; s < kMeshSlots; ++s) {
-          if (slots[s].mesh < 0) {
+          if (!(in_use >> s & 1)) {
             slot = s;
             break;
           }
@@ -194,6 +195,7 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
         if (slots[slot].mesh != int(m)) {
           slots[slot].mesh = int(m);
           slots[slot].state = {};
+          in_use |= std::uint8_t(1u << slot);
         }
         slots[slot].point_rest_m = k.point;
         seen |= std::uint8_t(1u << slot);
@@ -229,8 +231,10 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
                                -force_torque});
     }
   }
-  for (int s = 0; s < kMeshSlots; ++s) {
-    if (!(seen >> s & 1) && slots[s].mesh >= 0) slots[s] = {};
+  if (in_use != seen) {
+    for (int s = 0; s < kMeshSlots; ++s)
+      if (in_use >> s & 1 && !(seen >> s & 1)) slots[s] = {};
+    in_use = seen;
   }
 }
 

@@ -34,6 +34,7 @@ double axial_sum(const std::vector<Vec3>& sums, const std::vector<std::uint32_t>
 // Marks the particles (by id) that hold a contact with mesh `mesh`.
 void mark_engaged(const dem::ParticleStore& p, std::size_t mesh, std::vector<std::uint8_t>& engaged) {
   for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.mesh_slot_mask[i] == 0) continue;
     for (int k = 0; k < dem::kMeshSlots; ++k) {
       if (p.mesh_slots[i * dem::kMeshSlots + k].mesh == std::int32_t(mesh)) {
         engaged[p.id[i]] = 1;

@@ -3,9 +3,13 @@
 // to the mesh's load.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 
 #include "DemTestSupport.h"
+#include "dem/Checkpoint.h"
 
 namespace plowshare::dem {
 namespace {
@@ -315,6 +319,85 @@ TEST(MeshWallSimulation, PaddleWorkIsTheBedsEnergyGainPlusWhatItsContactsDissipa
   EXPECT_GT(l.normal_damping_j, 0.0);
   EXPECT_GT(l.tangential_j, 0.0);
   EXPECT_GT(l.rolling_j, 0.0);
+}
+
+// Bit k of a sphere's mesh slot mask is set exactly while slot k holds a contact: the step
+// reads the mask, not the slots, to find a sphere free of mesh contacts, and a checkpoint holds
+// the slots only, so a restart must derive the same mask or a contact in flight would lose its
+// history to a new one taken into the same slot.
+std::uint8_t mask_from_slots(const ParticleStore& p, std::size_t i) {
+  std::uint8_t m = 0;
+  for (int k = 0; k < kMeshSlots; ++k)
+    if (p.mesh_slots[i * kMeshSlots + k].mesh >= 0) m |= std::uint8_t(1u << k);
+  return m;
+}
+
+TEST(MeshWallSimulation, MeshSlotMaskFollowsTheSlotsAndSurvivesARestart) {
+  const auto path = std::filesystem::temp_directory_path() / "dem_mesh_slot_mask_test.bin";
+  auto settings = [] {
+    SimulationSettings s = paddle_in_a_box(test_material(0.5, 0.5, 0.2, 1e7));
+    s.models.rolling = RollingModel::cdt;
+    return s;
+  };
+  Simulation original = test::make_simulation(settings());
+  std::size_t starts = 0, ends = 0, mismatches = 0;
+  std::vector<std::uint8_t> before(original.particles().size(), 0);
+  auto in_flight = [&] {
+    std::size_t n = 0;
+    for (std::uint8_t m : original.particles().mesh_slot_mask) n += m != 0 ? 1 : 0;
+    return n;
+  };
+  // 30000 steps as the energy tests above (the paddle hits the bed), then on to a step with
+  // mesh contacts in flight for the checkpoint.
+  for (int k = 0; k < 60000 && (k < 30000 || in_flight() == 0); ++k) {
+    original.step();
+    const ParticleStore& p = original.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::uint8_t m = p.mesh_slot_mask[i];
+      mismatches += m != mask_from_slots(p, i) ? 1 : 0;
+      const std::uint8_t was = before[p.id[i]];
+      starts += std::popcount(unsigned(m & ~was));
+      ends += std::popcount(unsigned(was & ~m));
+      before[p.id[i]] = m;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u);
+  ASSERT_GT(starts, 10u);  // contacts did start and end, so both transitions were checked
+  ASSERT_GT(ends, 10u);
+  ASSERT_GT(in_flight(), 0u);  // the checkpoint below holds mesh contacts
+  ASSERT_FALSE(write_checkpoint(original, path.string()).has_value());
+  Simulation restarted = test::make_simulation(settings());
+  ASSERT_FALSE(read_checkpoint(path.string(), restarted).has_value());
+  for (std::size_t i = 0; i < restarted.particles().size(); ++i)
+    EXPECT_EQ(restarted.particles().mesh_slot_mask[i], mask_from_slots(restarted.particles(), i));
+  original.run_steps(3000);
+  restarted.run_steps(3000);
+  const auto a = test::by_id(original.particles(), original.particles().omega);
+  const auto b = test::by_id(restarted.particles(), restarted.particles().omega);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
+  std::filesystem::remove(path);
+}
+
+TEST(MeshWallSimulation, TwoMeshContactsStartingInOneStepTakeTwoSlots) {
+  // A sphere moving diagonally into the concave corner of a floor and a wall of one mesh meets
+  // both faces in the same step (the two distances are computed alike): the second new contact
+  // must find the first one's slot taken, not share its history.
+  MeshWallSettings corner;
+  corner.name = "corner";
+  const double L = 0.02;
+  corner.vertices_m = {{0, -L, 0}, {L, -L, 0}, {L, L, 0}, {0, L, 0}, {0, -L, L}, {0, L, L}};
+  corner.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 5}, {0, 5, 4}};
+  const double gap = 2e-5;
+  SimulationSettings s =
+      base(test_material(0.5, 0.3, 0.0, 1e7), {kR + gap, 0, kR + gap}, {-0.1, 0, -0.1});
+  s.gravity_m_s2 = {};
+  s.meshes = {corner};
+  Simulation sim = test::make_simulation(s);
+  for (int k = 0; k < 1000 && sim.mesh_loads()[0].contacts == 0; ++k) sim.step();
+  ASSERT_EQ(sim.mesh_loads()[0].contacts, 2u);
+  const ParticleStore& p = sim.particles();
+  EXPECT_EQ(std::popcount(unsigned(p.mesh_slot_mask[0])), 2);
+  EXPECT_EQ(p.mesh_slot_mask[0], mask_from_slots(p, 0));
 }
 
 TEST(MeshWallSimulation, PaddleTorqueIsTheSumOfRCrossFOverItsTriangles) {

@@ -67,6 +67,9 @@ struct ParticleStore {
   // Bit k set while wall slot k holds a contact: lets the hot loop skip free slots unread.
   std::vector<std::uint8_t> wall_slot_mask;
   std::vector<MeshContactSlot> mesh_slots;  // kMeshSlots per particle
+  // Bit k set while mesh slot k holds a contact (its `mesh` is not -1). Few spheres touch a
+  // mesh, and the step would otherwise read every sphere's four slots (352 B) to find them free.
+  std::vector<std::uint8_t> mesh_slot_mask;
 
   std::size_t size() const { return position.size(); }
   void push_back(const ParticleSpec& spec, double density_kg_m3, std::uint32_t new_id);
@@ -76,6 +79,8 @@ struct ParticleStore {
   // Reorders every field: new index k takes the particle at old index order[k].
   // `threads` permute the fields side by side (each field by one thread).
   void permute(const std::vector<std::uint32_t>& order, int threads = 1);
+  // Sets mesh_slot_mask from the slots (a checkpoint holds the slots only).
+  void derive_mesh_slot_mask();
   std::size_t memory_bytes() const;
 };
 
