@@ -220,8 +220,10 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
       if (!get(in, bytes)) return "checkpoint '" + path + "' is truncated";
     if (observer_bytes.size() != states[0]) return "checkpoint '" + path + "' is truncated";
   }
-  sim.restore_state(std::move(p), step, std::move(contacts), std::move(b));
+  // The poses first: the rebuild of restore_state weighs the threads' ranges by where the
+  // meshes are.
   sim.restore_mesh_motion(motions, mesh_loads);
+  sim.restore_state(std::move(p), step, std::move(contacts), std::move(b));
   if (ledger.size() == 1) sim.restore_energy_ledger(ledger[0]);
   if (!sums_header.empty()) sim.restore_triangle_forces(std::move(force), std::move(torque), sums_header[1]);
   if (observer_states) *observer_states = std::move(observer_bytes);

@@ -354,13 +354,17 @@ void Simulation::rebuild() {
 // weights are per-item costs measured in a profile of the settled box bench (one thread,
 // 20k spheres): about 4 ns a list pair, 27 ns a touching pair, 140 ns a face candidate and
 // 10 ns a particle. Cells sorted bottom-up put the floor's contacts and the bed's denser lower
-// layers in the first range, which an even split of pairs left to one thread. The estimate
-// depends only on the state at the rebuild, so runs and restarts stay reproducible.
+// layers in the first range, which an even split of pairs left to one thread. A sphere within
+// a mesh's bounding sphere costs a grid query and the closest-point tests (160 ns: the best of
+// 80, 160, 300 and 500 in the plowshare cell at 5 mm, where the blade's spheres all fell in one
+// thread's range). The estimate depends only on the state at the rebuild, so runs and restarts
+// stay reproducible.
 void Simulation::partition_threads() {
   constexpr double kParticleCost = 10.0;
   constexpr double kListPairCost = 4.0;
   constexpr double kTouchingPairCost = 27.0;
   constexpr double kFaceCandidateCost = 140.0;
+  constexpr double kMeshCandidateCost = 160.0;
   const std::size_t n = particles_.size();
   const auto& rows = neighbors_.row_start();
   const auto& partner = neighbors_.partner();
@@ -371,6 +375,9 @@ void Simulation::partition_threads() {
   if (t_count == 1) return;
   work_before_.resize(n + 1);
   work_before_[0] = 0.0;
+  // Where the meshes are now: at a restart the same as in the run that wrote the checkpoint.
+  const std::size_t n_meshes = meshes_.size();
+  if (n_meshes > 0) update_mesh_kinematics(time_s());
   const long long nn = (long long)n;
 #pragma omp parallel for schedule(static) num_threads(t_count)
   for (long long ii = 0; ii < nn; ++ii) {
@@ -383,8 +390,11 @@ void Simulation::partition_threads() {
     }
     const std::uint32_t faces = check_all_faces_ ? std::uint32_t(faces_.size())
                                                  : std::popcount(face_candidates_[i] | moving_face_bits_);
+    std::uint32_t near_meshes = 0;
+    for (std::size_t m = 0; m < n_meshes; ++m) near_meshes += may_touch_mesh(m, p.position[i], p.radius[i]) ? 1 : 0;
     work_before_[i + 1] = kParticleCost + kListPairCost * double(rows[i + 1] - rows[i]) +
-                          kTouchingPairCost * double(touching) + kFaceCandidateCost * double(faces);
+                          kTouchingPairCost * double(touching) + kFaceCandidateCost * double(faces) +
+                          kMeshCandidateCost * double(near_meshes);
   }
   for (std::size_t i = 0; i < n; ++i) work_before_[i + 1] += work_before_[i];
   std::size_t i = 0;

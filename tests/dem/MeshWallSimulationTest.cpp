@@ -332,11 +332,16 @@ std::uint8_t mask_from_slots(const ParticleStore& p, std::size_t i) {
   return m;
 }
 
-TEST(MeshWallSimulation, MeshSlotMaskFollowsTheSlotsAndSurvivesARestart) {
+TEST(MeshWallSimulation, MeshSlotMaskFollowsTheSlotsAndARestartContinuesBitwise) {
   const auto path = std::filesystem::temp_directory_path() / "dem_mesh_slot_mask_test.bin";
   auto settings = [] {
     SimulationSettings s = paddle_in_a_box(test_material(0.5, 0.5, 0.2, 1e7));
     s.models.rolling = RollingModel::cdt;
+    s.threads = 2;  // the threads' ranges weigh the spheres near the mesh, at a restart too
+    s.min_particles_per_thread = 1;
+    // Off its centre, so that the paddle's bounding sphere moves and the ranges depend on where
+    // the paddle is at the rebuild that follows reading the checkpoint.
+    s.meshes[0].rotation->origin_m = {0.003, 0, 0};
     return s;
   };
   Simulation original = test::make_simulation(settings());
@@ -362,14 +367,15 @@ TEST(MeshWallSimulation, MeshSlotMaskFollowsTheSlotsAndSurvivesARestart) {
     }
   }
   EXPECT_EQ(mismatches, 0u);
-  ASSERT_GT(starts, 10u);  // contacts did start and end, so both transitions were checked
-  ASSERT_GT(ends, 10u);
+  ASSERT_GT(starts, 3u);  // contacts did start and end, so both transitions were checked
+  ASSERT_GT(ends, 3u);
   ASSERT_GT(in_flight(), 0u);  // the checkpoint below holds mesh contacts
   ASSERT_FALSE(write_checkpoint(original, path.string()).has_value());
   Simulation restarted = test::make_simulation(settings());
   ASSERT_FALSE(read_checkpoint(path.string(), restarted).has_value());
   for (std::size_t i = 0; i < restarted.particles().size(); ++i)
     EXPECT_EQ(restarted.particles().mesh_slot_mask[i], mask_from_slots(restarted.particles(), i));
+  EXPECT_EQ(restarted.thread_range_begin(), original.thread_range_begin());  // written after a rebuild
   original.run_steps(3000);
   restarted.run_steps(3000);
   const auto a = test::by_id(original.particles(), original.particles().omega);

@@ -117,6 +117,8 @@ class Simulation {
   std::size_t particle_contacts() const { return particle_contacts_; }
   std::size_t wall_contacts() const { return wall_contacts_; }
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
+  // First particle of each thread's range, then the particle count (set at each rebuild).
+  const std::vector<std::uint32_t>& thread_range_begin() const { return range_begin_; }
   // True when the neighbour list was rebuilt during the last step, from the positions the
   // particles still have: a rebuild now (rebuild_now, as a checkpoint does) would give the same
   // order and list, so a checkpoint written now leaves the run's bits as they were. False once
