@@ -33,6 +33,25 @@ void put(std::ofstream& out, const std::vector<T>& v) {
   static_assert(std::is_trivially_copyable_v<T>);
   const std::uint64_t n = v.size();
   out.write(reinterpret_cast<const char*>(&n), sizeof n);
+#if defined(__has_builtin)
+#if __has_builtin(__builtin_clear_padding)
+  if constexpr (!std::is_arithmetic_v<T>) {
+    // The padding of a slot or load holds whatever the stack held when it was last assigned
+    // (a stack address, say): written as it is, two identical runs wrote checkpoints that
+    // differ in those bytes. Written as zeros, in chunks, so a big store is not copied whole.
+    std::vector<T> chunk(std::min<std::uint64_t>(n, 4096));
+    for (std::uint64_t at = 0; at < n; at += chunk.size()) {
+      const std::uint64_t count = std::min<std::uint64_t>(chunk.size(), n - at);
+      for (std::uint64_t k = 0; k < count; ++k) {
+        chunk[k] = v[at + k];
+        __builtin_clear_padding(&chunk[k]);
+      }
+      out.write(reinterpret_cast<const char*>(chunk.data()), std::streamsize(count * sizeof(T)));
+    }
+    return;
+  }
+#endif
+#endif
   out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
 }
 

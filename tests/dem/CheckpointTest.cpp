@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "DemTestSupport.h"
 #include "dem/ClumpInsertion.h"
@@ -101,6 +104,36 @@ TEST(Checkpoint, InflowContinuesIdenticallyAfterRestart) {
   const auto b = by_id(restarted.particles(), restarted.particles().position);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
   std::filesystem::remove(path);
+}
+
+TEST(Checkpoint, TwoEqualStatesWriteTheSameBytesWhateverTheirPadding) {
+  // A slot's padding holds what the stack held when the slot was last reset; the files must
+  // not depend on it. Scribble over one state's padding and compare the files byte for byte.
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto clean = dir / "dem_checkpoint_padding_a.bin", scribbled = dir / "dem_checkpoint_padding_b.bin";
+  Simulation a = test::make_simulation(churning_box());
+  Simulation b = test::make_simulation(churning_box());
+  a.run_steps(200);
+  b.run_steps(200);
+  ParticleStore& p = const_cast<ParticleStore&>(b.particles());
+  constexpr std::size_t wall_pad = offsetof(WallContactSlot, state) - sizeof(WallContactSlot::face);
+  constexpr std::size_t mesh_pad = offsetof(MeshContactSlot, point_rest_m) - sizeof(MeshContactSlot::mesh);
+  static_assert(wall_pad > 0 && mesh_pad > 0);  // else this test has nothing to scribble on
+  for (auto& slot : p.wall_slots)
+    std::memset(reinterpret_cast<char*>(&slot) + sizeof slot.face, 0xAB, wall_pad);
+  for (auto& slot : p.mesh_slots)
+    std::memset(reinterpret_cast<char*>(&slot) + sizeof slot.mesh, 0xCD, mesh_pad);
+  ASSERT_FALSE(write_checkpoint(a, clean.string()).has_value());
+  ASSERT_FALSE(write_checkpoint(b, scribbled.string()).has_value());
+  auto bytes = [](const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<char>(std::istreambuf_iterator<char>(in), {});
+  };
+  const auto x = bytes(clean), y = bytes(scribbled);
+  EXPECT_GT(x.size(), 1000u);
+  EXPECT_TRUE(x == y);
+  std::filesystem::remove(clean);
+  std::filesystem::remove(scribbled);
 }
 
 TEST(Checkpoint, RefusesAForeignOrTruncatedFile) {
