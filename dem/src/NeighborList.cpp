@@ -86,21 +86,25 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
     const double ri = p.radius[i] + skin_m;
     // Members of one clump never interact: their pairs are left out here, once per rebuild.
     const std::int32_t bi = p.body[i];
-    auto scan = [&](std::uint32_t cell, std::uint32_t first) {
-      for (std::uint32_t j = first; j < cell_start_[cell + 1]; ++j) {
+    auto scan = [&](std::uint32_t first, std::uint32_t end) {
+      for (std::uint32_t j = first; j < end; ++j) {
         const double cut = ri + p.radius[j];
         if (norm2(p.position[j] - xi) < cut * cut && (bi < 0 || p.body[j] != bi)) emit(j);
       }
     };
-    scan(c, std::uint32_t(i + 1));
+    // The cells of one x row lie side by side in particle order, so the stencil's cells of a
+    // row are one run of particles: five runs instead of fourteen cells of two or three
+    // particles each, in the same order (the same list).
+    const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
+    const std::uint32_t row0 = std::uint32_t(nx * (iy + ny * iz));
+    scan(std::uint32_t(i + 1), cell_start_[row0 + std::uint32_t(x1) + 1]);  // own cell, then +x
     for (int dz = 0; dz <= 1; ++dz)
-      for (int dy = (dz == 0 ? 0 : -1); dy <= 1; ++dy)
-        for (int dx = (dz == 0 && dy == 0 ? 1 : -1); dx <= 1; ++dx) {
-          const int jx = ix + dx, jy = iy + dy, jz = iz + dz;
-          if (jx < 0 || jy < 0 || jz < 0 || jx >= nx || jy >= ny || jz >= nz) continue;
-          const std::uint32_t cell = std::uint32_t(jx + nx * (jy + ny * jz));
-          scan(cell, cell_start_[cell]);
-        }
+      for (int dy = (dz == 0 ? 1 : -1); dy <= 1; ++dy) {
+        const int jy = iy + dy, jz = iz + dz;
+        if (jy < 0 || jz < 0 || jy >= ny || jz >= nz) continue;
+        const std::uint32_t row = std::uint32_t(nx * (jy + ny * jz));
+        scan(cell_start_[row + std::uint32_t(x0)], cell_start_[row + std::uint32_t(x1) + 1]);
+      }
   };
   // One pass: each thread lists the partners of its own rows in a buffer of its own, then
   // copies them to their place once all counts are known (a count pass and a fill pass would
