@@ -78,6 +78,30 @@ void permute_in_place(std::vector<T>& field, const PermutationCycles& c, std::si
   }
 }
 
+// The slot blocks of the spheres that hold a contact (a bit in `mask`), each to its new place;
+// every other block is free, and a free slot is always the default one (a contact that ends
+// leaves `{}` behind), so moving free blocks about would change nothing. The blocks taken are
+// kept aside, their old places freed, then written to the new ones: a new place may be the old
+// place of another block taken. `mask` is the old order's.
+template <typename Slot, int kSlots>
+void permute_occupied_slots(std::vector<Slot>& slots, const std::vector<std::uint8_t>& mask,
+                            const std::vector<std::uint32_t>& order) {
+  static thread_local std::vector<std::uint32_t> taken_to;  // capacity kept between rebuilds
+  static thread_local std::vector<Slot> taken;
+  taken_to.clear();
+  taken.clear();
+  for (std::uint32_t k = 0; k < order.size(); ++k) {
+    const std::uint32_t o = order[k];
+    if (mask[o] == 0 || o == k) continue;
+    taken_to.push_back(k);
+    for (int s = 0; s < kSlots; ++s) taken.push_back(slots[std::size_t(o) * kSlots + s]);
+  }
+  for (const std::uint32_t k : taken_to)
+    for (int s = 0; s < kSlots; ++s) slots[std::size_t(order[k]) * kSlots + s] = Slot{};
+  for (std::size_t q = 0; q < taken_to.size(); ++q)
+    for (int s = 0; s < kSlots; ++s) slots[std::size_t(taken_to[q]) * kSlots + s] = taken[q * kSlots + s];
+}
+
 }  // namespace
 
 // In place: a rebuild of a settled or slowly moving bed moves few particles, and copying every
@@ -86,15 +110,19 @@ void permute_in_place(std::vector<T>& field, const PermutationCycles& c, std::si
 void ParticleStore::permute(const std::vector<std::uint32_t>& order, int threads) {
   const PermutationCycles c = cycles_of(order);
   if (c.points.empty()) return;
-  // The slots are most of the bytes (352 of the mesh, 192 of the walls per particle): one
-  // thread takes the mesh slots, the others the rest, field by field.
+  // The slots are most of the bytes (352 of the mesh, 192 of the walls per particle), but only
+  // the few spheres holding a contact have anything in them: those blocks are moved alone,
+  // before the masks that say which they are.
 #pragma omp parallel num_threads(std::max(1, threads))
 #pragma omp single
   {
 #pragma omp task
-    permute_in_place(mesh_slots, c, kMeshSlots);
-#pragma omp task
-    permute_in_place(wall_slots, c, kWallSlots);
+    {
+      permute_occupied_slots<MeshContactSlot, kMeshSlots>(mesh_slots, mesh_slot_mask, order);
+      permute_occupied_slots<WallContactSlot, kWallSlots>(wall_slots, wall_slot_mask, order);
+      permute_in_place(wall_slot_mask, c);
+      permute_in_place(mesh_slot_mask, c);
+    }
 #pragma omp task
     {
       permute_in_place(position, c);
@@ -113,8 +141,6 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order, int threads
       permute_in_place(family, c);
       permute_in_place(id, c);
       permute_in_place(body, c);
-      permute_in_place(wall_slot_mask, c);
-      permute_in_place(mesh_slot_mask, c);
     }
   }
 }

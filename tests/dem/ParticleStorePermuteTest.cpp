@@ -1,7 +1,7 @@
 // ParticleStore::permute reorders every field in place by following the permutation's cycles:
 // new index k takes the particle at old index order[k], for fixed points, swaps and longer
-// cycles alike, the per-particle slot blocks included, on one thread or with the fields shared
-// out to two.
+// cycles alike, the per-particle slot blocks included (those holding contacts moved alone,
+// the free ones left as they are), on one thread or with the fields shared out to two.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -26,13 +26,18 @@ ParticleStore labelled_store() {
     p.force.back() = {30.0 + k, 0, 0};
     p.torque.back() = {0, 0, 40.0 + k};
     p.body.back() = std::int32_t(k) - 3;
+    // Slots in use as their masks say (particle 0 holds none, odd ones mesh contacts); a free
+    // slot is the default one, as the engine leaves it.
     p.wall_slot_mask.back() = std::uint8_t(k);
     for (int w = 0; w < kWallSlots; ++w) {
+      if (!(k >> w & 1)) continue;
       WallContactSlot& slot = p.wall_slots[k * kWallSlots + w];
       slot.face = std::int32_t(10 * k + w);
       slot.state.age_s = k + 0.1 * w;
     }
+    p.mesh_slot_mask.back() = k % 2 == 1 ? std::uint8_t(k) : 0;
     for (int m = 0; m < kMeshSlots; ++m) {
+      if (!(p.mesh_slot_mask.back() >> m & 1)) continue;
       MeshContactSlot& slot = p.mesh_slots[k * kMeshSlots + m];
       slot.mesh = std::int32_t(10 * k + m);
       slot.point_rest_m = {double(k), double(m), 0};
@@ -61,6 +66,7 @@ void expect_taken_from(const ParticleStore& after, const ParticleStore& before,
     EXPECT_EQ(after.id[k], before.id[o]) << k;
     EXPECT_EQ(after.body[k], before.body[o]) << k;
     EXPECT_EQ(after.wall_slot_mask[k], before.wall_slot_mask[o]) << k;
+    EXPECT_EQ(after.mesh_slot_mask[k], before.mesh_slot_mask[o]) << k;
     for (int w = 0; w < kWallSlots; ++w) {
       EXPECT_EQ(after.wall_slots[k * kWallSlots + w].face,
                 before.wall_slots[o * kWallSlots + w].face);
