@@ -75,7 +75,7 @@ std::string cell_input_hash(const geometry::TriangleMesh& blade, const Plowshare
     const double v[5] = {w.axis_start_m.y, w.radius_m, w.length_m, double(w.material), double(int(w.shape))};
     f.bytes(v, sizeof v);
   }
-  const double run[3] = {sc.max_impact_speed_m_s, sc.time_step_s, sc.gravity_m_s2.z};
+  const double run[4] = {sc.max_impact_speed_m_s, sc.time_step_s, sc.gravity_m_s2.z, sc.skin_m};
   f.bytes(run, sizeof run);
   const int revolutions = in.fidelity.revolutions_averaged;
   f.bytes(&revolutions, sizeof revolutions);

@@ -103,6 +103,12 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   s.wall_pairs.push_back({0, 1, pm.wall_restitution, pm.wall_friction, pm.wall_rolling_resistance});
   s.gravity_m_s2 = {0.0, 0.0, -9.81};
   s.threads = in.threads;
+  double sphere_radius_m = r;  // a clump's skin goes by its member spheres
+  if (clump) {
+    sphere_radius_m = 0.0;
+    for (const auto& m : clump->members) sphere_radius_m = std::max(sphere_radius_m, m.radius_m);
+  }
+  s.skin_m = in.fidelity.neighbour_skin_radii * sphere_radius_m;
   const double tip_speed = cell.shaft_speed_rad_s * cell.drum_radius_m;
   const double fall_speed = std::sqrt(2.0 * 9.81 * 2.0 * cell.drum_radius_m);
   s.max_impact_speed_m_s = std::max(tip_speed, fall_speed);

@@ -226,7 +226,7 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
   }
   if (auto f = top.table("fidelity")) {
     f->allow_only({"particle_radius_m", "duration_s", "revolutions_averaged", "output_interval_s",
-                   "snapshot_interval_s", "checkpoint_interval_s"});
+                   "snapshot_interval_s", "checkpoint_interval_s", "neighbour_skin_radii"});
     auto& fid = study.fidelity;
     fid.particle_radius_m = f->number_or("particle_radius_m", fid.particle_radius_m);
     if (!(fid.particle_radius_m >= 1e-4 && fid.particle_radius_m <= 0.02)) {
@@ -242,6 +242,9 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     if (fid.snapshot_interval_s <= 0.0) f->fail("snapshot_interval_s", "must be > 0");
     fid.checkpoint_interval_s = f->number_or("checkpoint_interval_s", fid.checkpoint_interval_s);
     if (!(fid.checkpoint_interval_s >= 0.0)) f->fail("checkpoint_interval_s", "must be >= 0 (0: no checkpoints)");
+    fid.neighbour_skin_radii = f->number_or("neighbour_skin_radii", fid.neighbour_skin_radii);
+    if (!(fid.neighbour_skin_radii > 0.0 && fid.neighbour_skin_radii <= 4.0))
+      f->fail("neighbour_skin_radii", "must be in (0, 4] sphere radii");
   }
   const double ramp_s = study.cell.shaft_speed_rad_s / study.cell.shaft_acceleration_rad_s2;
   const double needed = minimum_cell_duration_s(study.cell, study.fidelity.revolutions_averaged,

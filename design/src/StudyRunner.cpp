@@ -193,7 +193,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         {"revolutions_averaged", study.fidelity.revolutions_averaged},
         {"output_interval_s", study.fidelity.output_interval_s},
         {"snapshot_interval_s", study.fidelity.snapshot_interval_s},
-        {"checkpoint_interval_s", study.fidelity.checkpoint_interval_s}}},
+        {"checkpoint_interval_s", study.fidelity.checkpoint_interval_s},
+        {"neighbour_skin_radii", study.fidelity.neighbour_skin_radii}}},
       {"ranking", {{"objectives", objectives}, {"sort_by", study.sort_by}}},
       {"promotion", {{"count", study.promotion.count}, {"criterion", study.promotion.criterion}}},
   };

@@ -2,6 +2,7 @@
 // triangles count for which wing, what is refused, and how long a run must be.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -94,6 +95,20 @@ TEST(PlowshareCell, CornStarchFillsTheCellWithRandomlyTurnedClumps) {
       EXPECT_GE(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), 2.0 * grain.bounding_radius_m);
     }
   }
+}
+
+TEST(PlowshareCell, NeighbourSkinIsGivenInSphereRadii) {
+  PlowshareCellInput in = coarse_input(0.01);
+  EXPECT_DOUBLE_EQ(build_plowshare_cell(original_blade(), in).settings.skin_m, 0.01);  // default 1
+  in.fidelity.neighbour_skin_radii = 0.5;
+  EXPECT_DOUBLE_EQ(build_plowshare_cell(original_blade(), in).settings.skin_m, 0.005);
+  // A clumped grain's skin goes by its largest member sphere, not by the grain's size.
+  in.material = library_powder("corn_starch");
+  const PlowshareCell cell = build_plowshare_cell(original_blade(), in);
+  double member_m = 0.0;
+  for (const auto& m : cell.settings.clump_templates.at(0).members) member_m = std::max(member_m, m.radius_m);
+  EXPECT_LT(member_m, 0.01);
+  EXPECT_DOUBLE_EQ(cell.settings.skin_m, 0.5 * member_m);
 }
 
 TEST(PlowshareCell, NoGrainStartsInsideAThickBlade) {

@@ -121,6 +121,8 @@ TEST(StudyFile, RefusalsNameFileLineAndKey) {
   EXPECT_NE(msg.find("ranking.sort_by: unknown metric 'torque'"), std::string::npos) << msg;
   msg = refusal(kMinimal + "[fidelity]\ncheckpoint_interval_s = -1\n");
   EXPECT_NE(msg.find(":6: fidelity.checkpoint_interval_s: must be >= 0"), std::string::npos) << msg;
+  msg = refusal(kMinimal + "[fidelity]\nneighbour_skin_radii = 0\n");
+  EXPECT_NE(msg.find(":6: fidelity.neighbour_skin_radii: must be in (0, 4]"), std::string::npos) << msg;
   msg = refusal(kMinimal + "[fidelity]\nduration_s = 2.5\n");
   EXPECT_NE(msg.find("fidelity.duration_s: too short"), std::string::npos) << msg;
   msg = refusal(kMinimal + "[[design]]\nmesh = \"nowhere.stl\"\n");
