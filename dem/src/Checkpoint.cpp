@@ -198,7 +198,6 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
       p.wall_slot_mask.size() != n || p.mesh_slots.size() != n * kMeshSlots || p.body.size() != n ||
       b.member_count.size() != b.position.size())
     return "checkpoint '" + path + "' is inconsistent";
-  p.derive_mesh_slot_mask();
   {
     // Ids name the particles in contact histories and index every particle by id: two particles
     // with one id would share history and index entries.

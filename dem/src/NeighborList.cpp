@@ -93,8 +93,8 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
       }
     };
     // The cells of one x row lie side by side in particle order, so the stencil's cells of a
-    // row are one run of particles: five runs instead of fourteen cells of two or three
-    // particles each, in the same order (the same list).
+    // row are one run of particles: at most five runs instead of fourteen cells of two or
+    // three particles each, in the same order (the same list).
     const int x0 = std::max(ix - 1, 0), x1 = std::min(ix + 1, nx - 1);
     const std::uint32_t row0 = std::uint32_t(nx * (iy + ny * iz));
     scan(std::uint32_t(i + 1), cell_start_[row0 + std::uint32_t(x1) + 1]);  // own cell, then +x

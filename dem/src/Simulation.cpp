@@ -370,14 +370,15 @@ void Simulation::partition_threads() {
   const auto& partner = neighbors_.partner();
   const ParticleStore& p = particles_;
   const int t_count = active_threads_;
+  // Where the meshes are now: at a restart the same as in the run that wrote the checkpoint
+  // (on one thread too, for what reads the mesh poses before the next force evaluation).
+  const std::size_t n_meshes = meshes_.size();
+  if (n_meshes > 0) update_mesh_kinematics(time_s());
   range_begin_.assign(std::size_t(t_count) + 1, std::uint32_t(n));
   range_begin_[0] = 0;
   if (t_count == 1) return;
   work_before_.resize(n + 1);
   work_before_[0] = 0.0;
-  // Where the meshes are now: at a restart the same as in the run that wrote the checkpoint.
-  const std::size_t n_meshes = meshes_.size();
-  if (n_meshes > 0) update_mesh_kinematics(time_s());
   const long long nn = (long long)n;
 #pragma omp parallel for schedule(static) num_threads(t_count)
   for (long long ii = 0; ii < nn; ++ii) {
@@ -520,6 +521,7 @@ std::vector<KeyedContact> Simulation::keyed_contacts() const {
 void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count,
                                std::vector<KeyedContact> contacts, BodyStore bodies) {
   particles_ = std::move(particles);
+  particles_.derive_mesh_slot_mask();  // whoever filled the store, the mask follows its slots
   bodies_ = std::move(bodies);
   step_count_ = step_count;
   next_id_ = 0;

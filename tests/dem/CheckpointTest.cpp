@@ -109,6 +109,11 @@ TEST(Checkpoint, InflowContinuesIdenticallyAfterRestart) {
 TEST(Checkpoint, TwoEqualStatesWriteTheSameBytesWhateverTheirPadding) {
   // A slot's padding holds what the stack held when the slot was last reset; the files must
   // not depend on it. Scribble over one state's padding and compare the files byte for byte.
+#if !defined(__has_builtin)
+  GTEST_SKIP() << "the compiler cannot clear padding (no __builtin_clear_padding)";
+#elif !__has_builtin(__builtin_clear_padding)
+  GTEST_SKIP() << "the compiler cannot clear padding (no __builtin_clear_padding)";
+#endif
   const auto dir = std::filesystem::temp_directory_path();
   const auto clean = dir / "dem_checkpoint_padding_a.bin", scribbled = dir / "dem_checkpoint_padding_b.bin";
   Simulation a = test::make_simulation(churning_box());

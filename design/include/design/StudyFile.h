@@ -55,8 +55,8 @@ struct FidelitySettings {
   // Simulated seconds between checkpoints of the run in flight (0: none); a study started again
   // continues an interrupted run from its last one.
   double checkpoint_interval_s = 0.25;
-  // The neighbour list's Verlet skin in sphere radii (the engine's own default is half a
-  // radius). The blade flings spheres at metres per second, so that at half a radius the list
+  // The neighbour list's Verlet skin in sphere radii (a clump's: its largest member's; the
+  // engine's own default is half a radius). The blade flings spheres at metres per second, so that at half a radius the list
   // was rebuilt every 8.5 steps in the cell at 5 mm; one radius ran the cell 1.10x faster,
   // 1.25 the same, 1.5 slower, 0.35 slower still.
   double neighbour_skin_radii = 1.0;
