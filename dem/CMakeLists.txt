@@ -9,11 +9,15 @@ target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Public so that tests can read the files back with the same C API.
 target_include_directories(dem SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(dem PUBLIC OpenMP::OpenMP_CXX PRIVATE ${HDF5_LIBRARIES} Eigen3::Eigen)
-# No errno from sqrt: the hot loop needs no error path behind every square root. No contraction
-# into fused multiply-adds: the batch contact kernel (SIMD) and the scalar one then give the same
-# bits, and results do not depend on the instruction set (no reassociation, no fast-math).
-# The engine is built for the machine that builds it (native), where the batch kernel runs
-# 8 contacts per AVX-512 instruction; set PLOWSHARE_DEM_ARCH (e.g. x86-64-v2) to build for others.
+# No errno from sqrt: the hot loop needs no error path behind every square root. No trapping
+# math: the batch contact kernel's selects compute both sides of a branch (a division among
+# them), which GCC otherwise refuses to do without AVX-512's masks; with AVX2 alone the kernel
+# stayed scalar (the engine signals no floating-point exceptions, and the values are the same).
+# No contraction into fused multiply-adds: the batch contact kernel (SIMD) and the scalar one then
+# give the same bits, and results do not depend on the instruction set (no reassociation, no
+# fast-math). The engine is built for the machine that builds it (native), where the batch kernel
+# runs four contacts per 256-bit instruction with AVX-512 or AVX2; set PLOWSHARE_DEM_ARCH (e.g.
+# x86-64-v2) to build for others.
 set(PLOWSHARE_DEM_ARCH "native" CACHE STRING "-march of the engine's Release build")
-target_compile_options(dem PRIVATE -fno-math-errno -ffp-contract=off
+target_compile_options(dem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off
                        $<$<CONFIG:Release>:-O3 -march=${PLOWSHARE_DEM_ARCH}>)
