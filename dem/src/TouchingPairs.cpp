@@ -148,7 +148,7 @@ inline Quartet transpose(const __m256d& r0, const __m256d& r1, const __m256d& r2
           _mm256_permute2f128_pd(t0, t2, 0x31), _mm256_permute2f128_pd(t1, t3, 0x31)};
 }
 // A Vec3 as the row x y z z: the last particle's vector ends the array, so no fourth double is
-// read (a masked load did the same, but took twice as long on Zen 1).
+// read (a masked load did the same, but the fill took nearly twice as long with it on Zen 1).
 inline __m256d vector_row(const Vec3& v) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&v.x)), _mm_loaddup_pd(&v.z), 1);
 }
@@ -174,7 +174,7 @@ static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
 // same order, so that the results are the same bits (the engine is built without contraction
 // into fused multiply-adds); RollingModel and damping are template arguments, as each run has one.
 // GCC's tuning for Zen 1 vectorizes by two doubles where it has no AVX-512; by four the box bench
-// ran 1.12x faster there (the same bits: the same operations per lane).
+// ran 1.13x faster there (the same bits: the same operations per lane).
 #if defined(__AVX__) && !defined(__AVX512F__)
 #define PLOWSHARE_BATCH_LAW_WIDTH __attribute__((target("prefer-vector-width=256")))
 #else
