@@ -11,9 +11,6 @@
 #if defined(__AVX512BW__)
 #define PLOWSHARE_COLLECT_SIMD 1
 #endif
-#elif defined(__AVX__)
-#include <immintrin.h>
-#define PLOWSHARE_PACK_TRANSPOSE_QUARTETS 1
 #endif
 
 #include "dem/ContactKernel.h"
@@ -129,42 +126,6 @@ inline void store_columns3(double* pack, std::size_t field, const __m512d& x, co
   _mm512_storeu_pd(pack + (field + 1) * kPack, y);
   _mm512_storeu_pd(pack + (field + 2) * kPack, z);
 }
-static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
-static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
-#elif defined(PLOWSHARE_PACK_TRANSPOSE_QUARTETS)
-// Without AVX-512, the same by quartets of lanes: four 4-double rows turned into four 4-double
-// columns (a 4x4 transpose, its own inverse) and back. Data movement only, the scalar copy's bits.
-// On a Zen 1 core (AVX2) the box bench's evaluate_batch took 17 % of the step lane by lane.
-constexpr std::size_t kQuartet = 4;
-struct Quartet {
-  __m256d x, y, z, w;
-};
-inline Quartet transpose(const __m256d& r0, const __m256d& r1, const __m256d& r2, const __m256d& r3) {
-  const __m256d t0 = _mm256_unpacklo_pd(r0, r1);  // x0 x1 z0 z1
-  const __m256d t1 = _mm256_unpackhi_pd(r0, r1);  // y0 y1 w0 w1
-  const __m256d t2 = _mm256_unpacklo_pd(r2, r3);  // x2 x3 z2 z3
-  const __m256d t3 = _mm256_unpackhi_pd(r2, r3);  // y2 y3 w2 w3
-  return {_mm256_permute2f128_pd(t0, t2, 0x20), _mm256_permute2f128_pd(t1, t3, 0x20),
-          _mm256_permute2f128_pd(t0, t2, 0x31), _mm256_permute2f128_pd(t1, t3, 0x31)};
-}
-// A Vec3 as the row x y z z: the last particle's vector ends the array, so no fourth double is
-// read (a masked load did the same, but the fill took nearly twice as long with it on Zen 1).
-inline __m256d vector_row(const Vec3& v) {
-  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(&v.x)), _mm_loaddup_pd(&v.z), 1);
-}
-// The vectors of four particles as columns.
-inline Quartet vector_quartet(const Vec3* __restrict v, const std::uint32_t* __restrict index) {
-  return transpose(vector_row(v[index[0]]), vector_row(v[index[1]]), vector_row(v[index[2]]),
-                   vector_row(v[index[3]]));
-}
-// Lane `first` of a pack onwards, four lanes of three fields.
-inline void store_quartet3(double* pack, std::size_t field, std::size_t first, const __m256d& x,
-                           const __m256d& y, const __m256d& z) {
-  _mm256_storeu_pd(pack + field * kPack + first, x);
-  _mm256_storeu_pd(pack + (field + 1) * kPack + first, y);
-  _mm256_storeu_pd(pack + (field + 2) * kPack + first, z);
-}
-static_assert(kPack % kQuartet == 0);
 static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
 static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
 #endif
@@ -517,33 +478,6 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     store_columns3(pack, kTx, hc.x, hc.y, hc.z);
     _mm512_storeu_pd(pack + kAge * kPack, hc.w);
   }
-#elif defined(PLOWSHARE_PACK_TRANSPOSE_QUARTETS)
-  for (; c_begin + kPack <= count; c_begin += kPack) {
-    double* pack = packs + (c_begin / kPack) * kPackDoubles;
-    for (std::size_t q = 0; q < kPack; q += kQuartet) {
-      const std::uint32_t* pi = first + c_begin + q;
-      const std::uint32_t* pj = second + c_begin + q;
-      const Quartet xi = vector_quartet(position, pi);
-      const Quartet xj = vector_quartet(position, pj);
-      store_quartet3(pack, kDx, q, _mm256_sub_pd(xj.x, xi.x), _mm256_sub_pd(xj.y, xi.y),
-                     _mm256_sub_pd(xj.z, xi.z));
-      const Quartet vi = vector_quartet(velocity, pi);
-      store_quartet3(pack, kVix, q, vi.x, vi.y, vi.z);
-      const Quartet vj = vector_quartet(velocity, pj);
-      store_quartet3(pack, kVjx, q, vj.x, vj.y, vj.z);
-      const Quartet wi = vector_quartet(omega, pi);
-      store_quartet3(pack, kWix, q, wi.x, wi.y, wi.z);
-      const Quartet wj = vector_quartet(omega, pj);
-      store_quartet3(pack, kWjx, q, wj.x, wj.y, wj.z);
-      const std::uint32_t* h = list_index + c_begin + q;
-      const Quartet hc = transpose(_mm256_load_pd(&state[h[0]].tangential_m.x),
-                                   _mm256_load_pd(&state[h[1]].tangential_m.x),
-                                   _mm256_load_pd(&state[h[2]].tangential_m.x),
-                                   _mm256_load_pd(&state[h[3]].tangential_m.x));
-      store_quartet3(pack, kTx, q, hc.x, hc.y, hc.z);
-      _mm256_storeu_pd(pack + kAge * kPack + q, hc.w);
-    }
-  }
 #endif
   for (std::size_t c = c_begin; c < count; ++c) {
     const std::uint32_t i = first[c];
@@ -605,20 +539,6 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     to_rows(hc, h);
     for (std::size_t l = 0; l < kPack; ++l)
       _mm256_store_pd(&state[list_index[c_written + l]].tangential_m.x, h[l]);
-  }
-#elif defined(PLOWSHARE_PACK_TRANSPOSE_QUARTETS)
-  for (; c_written + kPack <= count_; c_written += kPack) {
-    const double* pack = packs + (c_written / kPack) * kPackDoubles;
-    for (std::size_t q = 0; q < kPack; q += kQuartet) {
-      const Quartet rows = transpose(
-          _mm256_loadu_pd(pack + kTx * kPack + q), _mm256_loadu_pd(pack + kTy * kPack + q),
-          _mm256_loadu_pd(pack + kTz * kPack + q), _mm256_loadu_pd(pack + kAge * kPack + q));
-      const std::uint32_t* h = list_index + c_written + q;
-      _mm256_store_pd(&state[h[0]].tangential_m.x, rows.x);
-      _mm256_store_pd(&state[h[1]].tangential_m.x, rows.y);
-      _mm256_store_pd(&state[h[2]].tangential_m.x, rows.z);
-      _mm256_store_pd(&state[h[3]].tangential_m.x, rows.w);
-    }
   }
 #endif
   for (std::size_t c = c_written; c < count_; ++c) {
