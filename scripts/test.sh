@@ -6,6 +6,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # ccache hits across checkouts in different folders (CI clones main elsewhere).
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+# The sanitizer build has debug info, for which ccache also hashes the folder unless told not
+# to; the cost is a debug-info folder that may name the checkout an object was first built in.
+export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 jobs="${JOBS:-$(nproc)}"
 
 bash scripts/build.sh

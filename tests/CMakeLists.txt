@@ -15,8 +15,17 @@ function(plowshare_room_tests room)
   target_compile_definitions(${room}_tests PRIVATE
     PLOWSHARE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PLOWSHARE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # A test that runs the engine on more than one thread lives in a suite whose name ends in
+  # "Threaded" and takes both cores: beside another test, its OpenMP barriers spin against a
+  # descheduled partner, and one such test took 424 s under `ctest -j 2` against 7 s alone.
+  # Every other test gets one OpenMP thread, so a "0: all cores" setting cannot start a second.
   gtest_discover_tests(${room}_tests
-    PROPERTIES LABELS ${room}
+    TEST_FILTER "*Threaded.*"
+    PROPERTIES LABELS ${room} PROCESSORS 2
+    DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${room}_tests
+    TEST_FILTER "-*Threaded.*"
+    PROPERTIES LABELS ${room} ENVIRONMENT OMP_NUM_THREADS=1
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

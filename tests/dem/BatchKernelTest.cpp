@@ -54,9 +54,9 @@ bool same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
-class BatchKernel : public ::testing::TestWithParam<Combination> {};
+class BatchKernelThreaded : public ::testing::TestWithParam<Combination> {};
 
-TEST_P(BatchKernel, GivesTheScalarKernelsBits) {
+TEST_P(BatchKernelThreaded, GivesTheScalarKernelsBits) {
   const Combination& c = GetParam();
   SimulationSettings s = test::turning_drum_bed(250, 0);
   s.models.rolling = c.rolling;
@@ -95,7 +95,7 @@ TEST_P(BatchKernel, GivesTheScalarKernelsBits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Models, BatchKernel,
+    Models, BatchKernelThreaded,
     ::testing::Values(
         Combination{"ConstantTorqueGated", RollingModel::constant_torque,
                     DampingModel::restitution_paper, true},

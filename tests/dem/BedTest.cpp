@@ -46,7 +46,7 @@ bool bitwise_equal(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
-TEST(Determinism, SameThreadCountGivesBitwiseIdenticalRuns) {
+TEST(DeterminismThreaded, SameThreadCountGivesBitwiseIdenticalRuns) {
   for (int threads : {1, 2}) {
     Simulation a = test::make_simulation(shaken_box(threads));
     Simulation b = test::make_simulation(shaken_box(threads));
@@ -78,7 +78,7 @@ SimulationSettings shaken_box_with_clumps(int threads) {
   return s;
 }
 
-TEST(Determinism, ClumpsGiveBitwiseIdenticalRunsForAThreadCount) {
+TEST(DeterminismThreaded, ClumpsGiveBitwiseIdenticalRunsForAThreadCount) {
   for (int threads : {1, 2}) {
     Simulation a = test::make_simulation(shaken_box_with_clumps(threads));
     Simulation b = test::make_simulation(shaken_box_with_clumps(threads));
@@ -101,7 +101,7 @@ TEST(Determinism, ClumpsGiveBitwiseIdenticalRunsForAThreadCount) {
   EXPECT_GT(one.particle_contacts(), 0u);
 }
 
-TEST(Determinism, ThreadCountChangesOnlyRoundOff) {
+TEST(DeterminismThreaded, ThreadCountChangesOnlyRoundOff) {
   Simulation a = test::make_simulation(shaken_box(1));
   Simulation b = test::make_simulation(shaken_box(2));
   a.run_steps(200);
@@ -142,7 +142,7 @@ TEST(EnergyConservationSlow, FrictionlessElasticBedKeepsTotalEnergy) {
 // space (no gravity, no walls): on 1 to 4 threads the forces agree with one thread's to rounding
 // and sum to zero (Newton's third law), so no spill is lost or added twice, whichever threads'
 // ranges a spill reaches.
-TEST(ThreadSplit, PairForcesMatchOneThreadAndSumToZeroOnAnyThreadCount) {
+TEST(PairForcesThreaded, MatchOneThreadAndSumToZeroOnAnyThreadCount) {
   auto squeezed = [](int threads) {
     SimulationSettings s;
     s.materials = {test_material(0.5, 0.5, 0.2, 1e7)};

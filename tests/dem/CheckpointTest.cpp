@@ -16,8 +16,11 @@
 namespace plowshare::dem {
 namespace {
 
-SimulationSettings churning_box() {
+// On two threads for the restart tests (the thread ranges are part of what a restart restores),
+// on one for the others.
+SimulationSettings churning_box(int threads = 2) {
   SimulationSettings s = test::turning_drum_bed(120, 0);
+  s.threads = threads;
   s.models.rolling = RollingModel::epsd;  // exercise the rolling history too
   s.energy_ledger = true;                 // and the ledger's sums
   s.time_step_s = 1e-5;
@@ -26,7 +29,7 @@ SimulationSettings churning_box() {
 
 using test::by_id;
 
-TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
+TEST(CheckpointThreaded, RestartContinuesBitwiseIdentically) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_test.bin";
   Simulation original = test::make_simulation(churning_box());
   original.run_steps(3000);
@@ -52,7 +55,7 @@ TEST(Checkpoint, RestartContinuesBitwiseIdentically) {
   std::filesystem::remove(path);
 }
 
-TEST(Checkpoint, RestartWithClumpsContinuesBitwiseIdentically) {
+TEST(CheckpointThreaded, RestartWithClumpsContinuesBitwiseIdentically) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_clumps_test.bin";
   auto settings = [] {
     SimulationSettings s = test::turning_drum_bed(60, 25);
@@ -116,8 +119,8 @@ TEST(Checkpoint, TwoEqualStatesWriteTheSameBytesWhateverTheirPadding) {
 #endif
   const auto dir = std::filesystem::temp_directory_path();
   const auto clean = dir / "dem_checkpoint_padding_a.bin", scribbled = dir / "dem_checkpoint_padding_b.bin";
-  Simulation a = test::make_simulation(churning_box());
-  Simulation b = test::make_simulation(churning_box());
+  Simulation a = test::make_simulation(churning_box(1));
+  Simulation b = test::make_simulation(churning_box(1));
   a.run_steps(200);
   b.run_steps(200);
   ParticleStore& p = const_cast<ParticleStore&>(b.particles());
@@ -143,15 +146,15 @@ TEST(Checkpoint, TwoEqualStatesWriteTheSameBytesWhateverTheirPadding) {
 
 TEST(Checkpoint, RefusesAForeignOrTruncatedFile) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_bad.bin";
-  Simulation sim = test::make_simulation(churning_box());
+  Simulation sim = test::make_simulation(churning_box(1));
   sim.run_steps(10);
   ASSERT_FALSE(write_checkpoint(sim, path.string()).has_value());
   std::filesystem::resize_file(path, std::filesystem::file_size(path) / 2);
-  Simulation other = test::make_simulation(churning_box());
+  Simulation other = test::make_simulation(churning_box(1));
   const auto e = read_checkpoint(path.string(), other);
   ASSERT_TRUE(e.has_value());
   EXPECT_NE(e->find("truncated"), std::string::npos);
-  SimulationSettings different = churning_box();
+  SimulationSettings different = churning_box(1);
   different.time_step_s = 1e-6;
   ASSERT_FALSE(write_checkpoint(sim, path.string()).has_value());
   Simulation third = test::make_simulation(different);
@@ -161,12 +164,12 @@ TEST(Checkpoint, RefusesAForeignOrTruncatedFile) {
 
 TEST(Checkpoint, RefusesTwoParticlesWithOneId) {
   const auto path = std::filesystem::temp_directory_path() / "dem_checkpoint_twice.bin";
-  Simulation sim = test::make_simulation(churning_box());
+  Simulation sim = test::make_simulation(churning_box(1));
   sim.run_steps(10);
   ASSERT_GE(sim.particles().size(), 2u);
   sim.mutable_particles().id[1] = sim.particles().id[0];
   ASSERT_FALSE(write_checkpoint(sim, path.string()).has_value());
-  Simulation other = test::make_simulation(churning_box());
+  Simulation other = test::make_simulation(churning_box(1));
   const auto e = read_checkpoint(path.string(), other);
   ASSERT_TRUE(e.has_value());
   EXPECT_NE(e->find("given twice"), std::string::npos) << *e;

@@ -123,7 +123,7 @@ TEST(ContactCarryOver, CarriedAndKeyedHistoriesLandOnTheSamePairsBitwise) {
 
 TEST(ContactCarryOver, RollingSpringsTravelToo) { carry_and_compare(true, 1); }
 
-TEST(ContactCarryOver, TwoThreadsCarryAsOne) {
+TEST(ContactCarryOverThreaded, TwoThreadsCarryAsOne) {
   carry_and_compare(false, 2);
   carry_and_compare(true, 2);
 }

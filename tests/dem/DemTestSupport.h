@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string_view>
 
 #include "dem/ClumpInsertion.h"
 #include "dem/InflowSource.h"
@@ -63,10 +64,22 @@ inline ParticleSpec sphere(Vec3 x, double r, Vec3 v = {}, Vec3 w = {}) {
   return s;
 }
 
+// A test on more than one thread must be in a suite named "...Threaded": ctest then runs it
+// alone (tests/CMakeLists.txt), since beside another test its barriers wait on a descheduled
+// thread.
+inline void expect_threaded_suite(int threads) {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (threads <= 1 || info == nullptr) return;
+  EXPECT_TRUE(std::string_view(info->test_suite_name()).ends_with("Threaded"))
+      << info->test_suite_name() << "." << info->name() << " runs " << threads
+      << " threads: its suite's name must end in \"Threaded\"";
+}
+
 // Tests run on one thread unless they say otherwise: tiny systems gain nothing from more, and a
 // busy 2-core machine makes barriers slow.
 inline Simulation make_simulation(SimulationSettings s) {
   if (s.threads <= 0) s.threads = 1;
+  expect_threaded_suite(s.threads);
   auto sim = Simulation::create(s);
   EXPECT_TRUE(sim.ok()) << sim.error();
   return std::move(sim).value();

@@ -82,7 +82,7 @@ TEST(EnergyLedger, CdtRollingTakesTheRollingSpheresEnergy) {
   EXPECT_LT(std::abs(l.tangential_j - before.tangential_j), 0.02 * k0);
 }
 
-TEST(EnergyLedger, DrumWithClumpsAndSpheresBalancesItsWork) {
+TEST(EnergyLedgerThreaded, DrumWithClumpsAndSpheresBalancesItsWork) {
   // A turning drum (analytic cylinder wall) of spheres and corn-starch clumps, on two threads:
   // the drum's work is the change of the bed's energy plus what the contacts took, so the
   // clumps' member contacts and the wall's own turning are accounted for.

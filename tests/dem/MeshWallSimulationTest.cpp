@@ -292,7 +292,7 @@ struct DriveWork {
   }
 };
 
-TEST(MeshWallSimulation, PaddleWorkIsTheBedsEnergyGainPlusWhatItsContactsDissipated) {
+TEST(MeshWallSimulationThreaded, PaddleWorkIsTheBedsEnergyGainPlusWhatItsContactsDissipated) {
   // The power balance with every loss on (dashpots, friction, cdt rolling), on two threads: the
   // paddle's work from its reported torque equals the energy ledger's wall work, and that equals
   // the change of the bed's energy plus what the contacts took. Most of the work is dissipated.
@@ -332,7 +332,7 @@ std::uint8_t mask_from_slots(const ParticleStore& p, std::size_t i) {
   return m;
 }
 
-TEST(MeshWallSimulation, MeshSlotMaskFollowsTheSlotsAndARestartContinuesBitwise) {
+TEST(MeshWallSimulationThreaded, MeshSlotMaskFollowsTheSlotsAndARestartContinuesBitwise) {
   const auto path = std::filesystem::temp_directory_path() / "dem_mesh_slot_mask_test.bin";
   auto settings = [] {
     SimulationSettings s = paddle_in_a_box(test_material(0.5, 0.5, 0.2, 1e7));
@@ -406,7 +406,7 @@ TEST(MeshWallSimulation, TwoMeshContactsStartingInOneStepTakeTwoSlots) {
   EXPECT_EQ(p.mesh_slot_mask[0], mask_from_slots(p, 0));
 }
 
-TEST(MeshWallSimulation, PaddleTorqueIsTheSumOfRCrossFOverItsTriangles) {
+TEST(MeshWallSimulationThreaded, PaddleTorqueIsTheSumOfRCrossFOverItsTriangles) {
   // With friction, damping and rolling resistance, on two threads (each keeps its own triangle
   // contributions, reduced after the loop): the per-triangle r x F, summed over the triangles,
   // is the mesh's torque from its contact forces, step by step; the reported torque differs

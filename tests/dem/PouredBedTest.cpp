@@ -54,7 +54,7 @@ double solid_fraction(const ParticleStore& p, Vec3 lo, Vec3 hi) {
   return double(inside) / double(total);
 }
 
-TEST(PouredBedSlow, SolidFractionIsInTheRandomPackingRange) {
+TEST(PouredBedSlowThreaded, SolidFractionIsInTheRandomPackingRange) {
   SimulationSettings s = bed_settings(0.3, 0.0);
   const double w = 24 * kR;
   s.walls = {test::box_wall({0, 0, 0}, {w, w, 0.2}, true)};
@@ -112,7 +112,7 @@ double repose_angle_deg(double mu, double crr) {
   return std::atan(-slope) * 180.0 / std::numbers::pi;
 }
 
-TEST(PouredBedSlow, ReposeAngleGrowsWithFrictionAndRollingResistance) {
+TEST(PouredBedSlowThreaded, ReposeAngleGrowsWithFrictionAndRollingResistance) {
   const double low = repose_angle_deg(0.3, 0.0);
   const double high = repose_angle_deg(0.6, 0.3);
   std::printf("repose angle: mu 0.3 / Crr 0 -> %.1f deg, mu 0.6 / Crr 0.3 -> %.1f deg\n", low, high);
@@ -169,7 +169,7 @@ double poured_solid_fraction(bool clumps, std::size_t count) {
   return solid_fraction(sim.particles(), {m, m, m}, {w - m, w - m, top - 1.5 * m});
 }
 
-TEST(PouredBedSlow, CornStarchGrainsPackMoreLooselyThanEqualVolumeSpheres) {
+TEST(PouredBedSlowThreaded, CornStarchGrainsPackMoreLooselyThanEqualVolumeSpheres) {
   const double spheres = poured_solid_fraction(false, 500);
   const double grains = poured_solid_fraction(true, 500);
   std::printf("poured solid fraction: spheres %.4f, corn starch grains %.4f\n", spheres, grains);

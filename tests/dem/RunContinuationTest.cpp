@@ -218,7 +218,7 @@ std::vector<Vec3> positions_by_id(const Simulation& sim) { return test::by_id(si
 // rebuilds to the same order and list: a churning drum of 350 spheres with checkpoints every
 // 5 ms ends exactly where it ends without them, while rebuilds at other steps (what checkpoints
 // at the exact multiples of their cadence did) change its bits.
-TEST(RunContinuation, CheckpointsLeaveTheRunsBitsAsTheyWere) {
+TEST(RunContinuationThreaded, CheckpointsLeaveTheRunsBitsAsTheyWere) {
   const fs::path checkpoint = fs::temp_directory_path() / "dem_run_checkpoints_unchanged.bin";
   auto settings = [] {
     SimulationSettings s = test::turning_drum_bed(350, 0);
@@ -278,7 +278,7 @@ TEST(RunContinuation, ACheckpointDueIsWrittenWithinOneMoreIntervalWithoutARebuil
 // box while an inflow feeds it ends, with checkpoints, where it ends without them. (Particles
 // added after a step's rebuild make a checkpoint wait for the next step's list; in this run
 // the bits come out the same without that wait too.)
-TEST(RunContinuation, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
+TEST(RunContinuationThreaded, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
   const fs::path checkpoint = fs::temp_directory_path() / "dem_run_checkpoints_inflow.bin";
   test::FillingBox box = test::filling_box(0.1);
   SimulationSettings& s = box.settings;
@@ -312,7 +312,7 @@ TEST(RunContinuation, CheckpointsLeaveAnInflowRunsBitsAsTheyWere) {
 
 // Particles added after a step's rebuild (as an inflow adds them) are not in that list yet: the
 // step no longer counts as one whose list a checkpoint would rebuild unchanged.
-TEST(RunContinuation, ParticlesAddedAfterARebuildMakeTheListStale) {
+TEST(RunContinuationThreaded, ParticlesAddedAfterARebuildMakeTheListStale) {
   Simulation sim = test::make_simulation(test::turning_drum_bed(120, 0));
   int steps = 0;
   do {

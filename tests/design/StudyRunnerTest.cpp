@@ -130,6 +130,8 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
   EXPECT_EQ(count_of(again.str(), ": reused (inputs unchanged"), 2u) << again.str();
   EXPECT_EQ(read_file(results / "ranking.csv"), ranking);
   EXPECT_TRUE(study_json()["designs"][0]["simulation"]["reused"].get<bool>());
+  // Back to one thread for the runs below: a test on two threads must be a "Threaded" one.
+  std::ofstream(dir / "study.toml") << kTinyStudy;
 
   // A run whose record is gone (files in runs/, no record anywhere), and a stray
   // in-flight file: only that design runs again, and the in-flight folder is cleared.
