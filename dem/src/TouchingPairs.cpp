@@ -12,6 +12,12 @@
 #define PLOWSHARE_COLLECT_SIMD 1
 #endif
 #endif
+#if defined(__AVX2__) && !defined(PLOWSHARE_COLLECT_SIMD)
+#include <immintrin.h>
+
+#include <cstring>
+#define PLOWSHARE_COLLECT_QUARTETS 1
+#endif
 
 #include "dem/ContactKernel.h"
 #include "dem/HertzNormal.h"
@@ -128,6 +134,42 @@ inline void store_columns3(double* pack, std::size_t field, const __m512d& x, co
 }
 static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
 static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
+#endif
+
+#ifdef PLOWSHARE_COLLECT_QUARTETS
+// AVX2 has no compress instruction. For each of the sixteen outcomes of four distance tests,
+// the byte shuffle that moves the touching lanes' 32-bit indices to the front, and the four
+// `active` bytes to store.
+struct QuartetOutcomes {
+  alignas(16) std::uint8_t shuffle[16][16];
+  std::uint32_t active_bytes[16];
+  constexpr QuartetOutcomes() : shuffle{}, active_bytes{} {
+    for (unsigned m = 0; m < 16; ++m) {
+      unsigned kept = 0;
+      for (unsigned l = 0; l < 4; ++l) {
+        if ((m >> l & 1u) == 0) continue;
+        for (unsigned b = 0; b < 4; ++b) shuffle[m][4 * kept + b] = std::uint8_t(4 * l + b);
+        active_bytes[m] |= 1u << (8 * l);
+        ++kept;
+      }
+      for (unsigned b = 4 * kept; b < 16; ++b) shuffle[m][b] = 0x80;  // zero the rest
+    }
+  }
+};
+constexpr QuartetOutcomes kQuartetOutcomes;
+
+// Squared distances of two pairs, as norm2(position[j] - position[i]) computes them: the
+// products of x and y summed first (hadd), then that of z, with the same roundings.
+inline __m128d distance2_of_two(const Vec3* __restrict position, const std::uint32_t* __restrict i,
+                                const std::uint32_t* __restrict j) {
+  const __m128d dxy0 = _mm_sub_pd(_mm_loadu_pd(&position[j[0]].x), _mm_loadu_pd(&position[i[0]].x));
+  const __m128d dxy1 = _mm_sub_pd(_mm_loadu_pd(&position[j[1]].x), _mm_loadu_pd(&position[i[1]].x));
+  const __m128d zj = _mm_loadh_pd(_mm_load_sd(&position[j[0]].z), &position[j[1]].z);
+  const __m128d zi = _mm_loadh_pd(_mm_load_sd(&position[i[0]].z), &position[i[1]].z);
+  const __m128d dz = _mm_sub_pd(zj, zi);
+  const __m128d xy = _mm_hadd_pd(_mm_mul_pd(dxy0, dxy0), _mm_mul_pd(dxy1, dxy1));
+  return _mm_add_pd(xy, _mm_mul_pd(dz, dz));
+}
 #endif
 
 // The contact law of ContactKernel.h for sphere pairs, with its branches written as selects so
@@ -352,6 +394,45 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
       if (k + kPartnerPrefetchPairs + kPack <= k_all)
         for (std::size_t l = 0; l < kPack; ++l)
           partner_lines.request(partner_of[k + kPartnerPrefetchPairs + l]);
+    }
+  }
+#elif defined(PLOWSHARE_COLLECT_QUARTETS)
+  // Spheres all alike, four list pairs at a time, as the AVX-512 path above does eight: the
+  // same distance test per pair (so the same outcomes), the touching pairs moved into place by
+  // a table's shuffle.
+  if constexpr (kUniformSpheres) {
+    const double rsum = uniform.radius_m + uniform.radius_m;
+    const __m128d reach2 = _mm_set1_pd(rsum * rsum);
+    const __m128i lane_offset = _mm_setr_epi32(0, 1, 2, 3);
+    for (; k + 4 <= k_end; k += 4) {
+      const __m128d d2_01 = distance2_of_two(position, owner_of + k, partner_of + k);
+      const __m128d d2_23 = distance2_of_two(position, owner_of + k + 2, partner_of + k + 2);
+      const unsigned touching = unsigned(_mm_movemask_pd(_mm_cmplt_pd(d2_01, reach2))) |
+                                unsigned(_mm_movemask_pd(_mm_cmplt_pd(d2_23, reach2))) << 2;
+      const __m128i shuffle =
+          _mm_load_si128(reinterpret_cast<const __m128i*>(kQuartetOutcomes.shuffle[touching]));
+      const __m128i kk = _mm_add_epi32(_mm_set1_epi32(int(k)), lane_offset);
+      const __m128i ii = _mm_loadu_si128(reinterpret_cast<const __m128i*>(owner_of + k));
+      const __m128i jj = _mm_loadu_si128(reinterpret_cast<const __m128i*>(partner_of + k));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(list_index + n), _mm_shuffle_epi8(kk, shuffle));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(first + n), _mm_shuffle_epi8(ii, shuffle));
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(second + n), _mm_shuffle_epi8(jj, shuffle));
+      n += std::size_t(__builtin_popcount(touching));
+      // Bit 0 of each `active` byte, as the pair-by-pair test below reads it.
+      std::uint32_t was_bytes;
+      std::memcpy(&was_bytes, live + k, 4);
+      const unsigned was = (was_bytes & 1u) | (was_bytes >> 7 & 2u) | (was_bytes >> 14 & 4u) |
+                           (was_bytes >> 21 & 8u);
+      for (unsigned lost = was & ~touching; lost != 0; lost &= lost - 1) {
+        const std::uint32_t kl = k + std::uint32_t(__builtin_ctz(lost));
+        state[kl] = {};
+        if (rolling) rolling[kl] = {};
+      }
+      std::memcpy(live + k, &kQuartetOutcomes.active_bytes[touching], 4);
+      __builtin_prefetch(&state[k], 1);
+      __builtin_prefetch(&state[k + 2], 1);
+      if (k + kPartnerPrefetchPairs + 4 <= k_all)
+        for (std::uint32_t l = 0; l < 4; ++l) partner_lines.request(partner_of[k + kPartnerPrefetchPairs + l]);
     }
   }
 #endif

@@ -2,8 +2,8 @@
 // reference: for every block of list rows it must keep exactly the touching pairs, in list
 // order, mark them active, and clear the history of pairs that were touching and are now apart,
 // leaving every other history alone. Spheres all alike take the eight-at-a-time path in builds
-// with AVX-512 (the rest of a block, and other builds, the pair-by-pair loop); both must agree
-// with the reference and with each other.
+// with AVX-512 and the four-at-a-time one in builds with AVX2 alone (the rest of a block, and
+// other builds, the pair-by-pair loop); both must agree with the reference and with each other.
 #include <gtest/gtest.h>
 
 #include <random>
