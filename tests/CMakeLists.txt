@@ -1,5 +1,5 @@
 # One GoogleTest executable per room, mirroring the source tree.
-# Tests labelled "slow" are skipped by the sanitizer run (ctest -LE slow).
+# Tests whose name contains "Slow" are skipped by the sanitizer run (ctest -E Slow).
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -21,10 +21,12 @@ function(plowshare_room_tests room)
   # Every other test gets one OpenMP thread, so a "0: all cores" setting cannot start a second.
   gtest_discover_tests(${room}_tests
     TEST_FILTER "*Threaded.*"
+    TEST_LIST ${room}_threaded_tests
     PROPERTIES LABELS ${room} PROCESSORS 2
     DISCOVERY_TIMEOUT 60)
   gtest_discover_tests(${room}_tests
     TEST_FILTER "-*Threaded.*"
+    TEST_LIST ${room}_one_thread_tests
     PROPERTIES LABELS ${room} ENVIRONMENT OMP_NUM_THREADS=1
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -105,7 +105,7 @@ TEST(ParticleStorePermute, IdentityLeavesEverythingAndReverseTwiceRestores) {
   expect_taken_from(p, before, {0, 1, 2, 3, 4, 5, 6});
 }
 
-TEST(ParticleStorePermute, FieldsPermutedOnTwoThreadsAsOnOne) {
+TEST(ParticleStorePermuteThreaded, FieldsPermutedOnTwoThreadsAsOnOne) {
   const ParticleStore before = labelled_store();
   const std::vector<std::uint32_t> order = {0, 5, 3, 6, 2, 1, 4};
   ParticleStore after = before;

@@ -79,10 +79,18 @@ PairList collect_and_check(const Bed& b, UniformSpheres uniform, std::size_t& re
     const std::uint32_t block_end = std::min<std::uint32_t>(block + 128, n);
     const std::size_t count = pairs.collect(p, b.rows, b.partner, b.owner, block, block_end, h, uniform);
     PairList expected, got;
+    std::vector<std::uint32_t> expected_index, got_index;
     for (std::uint32_t k = b.rows[block]; k < b.rows[block_end]; ++k)
-      if (touching(p, b.owner[k], b.partner[k])) expected.emplace_back(b.owner[k], b.partner[k]);
-    for (std::size_t c = 0; c < count; ++c) got.emplace_back(pairs.first(c), pairs.second(c));
+      if (touching(p, b.owner[k], b.partner[k])) {
+        expected.emplace_back(b.owner[k], b.partner[k]);
+        expected_index.push_back(k);
+      }
+    for (std::size_t c = 0; c < count; ++c) {
+      got.emplace_back(pairs.first(c), pairs.second(c));
+      got_index.push_back(pairs.list_index(c));
+    }
     EXPECT_EQ(got, expected) << "rows " << block << " to " << block_end;
+    EXPECT_EQ(got_index, expected_index) << "rows " << block << " to " << block_end;
     kept.insert(kept.end(), got.begin(), got.end());
   }
   for (std::size_t k = 0; k < b.partner.size(); ++k) {
@@ -103,7 +111,7 @@ PairList collect_and_check(const Bed& b, UniformSpheres uniform, std::size_t& re
 
 TEST(TouchingPairsCollect, KeepsTheTouchingPairsInListOrderAndClearsThoseThatParted) {
   const Bed alike = random_bed(700, true, 3);
-  // Enough pairs per block for the eight-at-a-time path, and of both outcomes.
+  // Enough pairs per block for the eight- and four-at-a-time paths, and of both outcomes.
   ASSERT_GT(alike.partner.size(), 700u);
   std::size_t resets = 0, resets_general = 0;
   const PairList uniform = collect_and_check(alike, UniformSpheres{true, 1e-3, 1e-5}, resets);

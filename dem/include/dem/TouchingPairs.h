@@ -53,6 +53,8 @@ class alignas(64) TouchingPairs {
   // The touching pairs are in list order: those of row i are the run with first(c) == i.
   std::uint32_t first(std::size_t c) const { return first_[c]; }
   std::uint32_t second(std::size_t c) const { return second_[c]; }
+  // The neighbour-list index of touching pair c: where its history lives.
+  std::uint32_t list_index(std::size_t c) const { return list_index_[c]; }
   Vec3 force_on_first(std::size_t c) const { return load(pack_of(c), kFx, c % kPack); }
   Vec3 torque_on_first(std::size_t c) const { return load(pack_of(c), kTix, c % kPack); }
   Vec3 torque_on_second(std::size_t c) const { return load(pack_of(c), kTjx, c % kPack); }
