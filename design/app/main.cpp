@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   app.add_flag("--rerun", study_rerun, "run every design again, ignoring finished runs in runs/");
   bool study_designs_only = false;
   app.add_flag("--designs-only", study_designs_only, "build, check and write the designs; run nothing");
+  std::vector<std::string> study_only;
+  app.add_option("--only", study_only,
+                 "run only this design (repeatable); the others are reused if finished, else left out");
 
   GeometryRequest geometry;
   bool list_parameters = false;
@@ -66,6 +69,7 @@ int main(int argc, char** argv) {
     options.output_override = study_out;
     options.rerun = study_rerun;
     options.designs_only = study_designs_only;
+    options.only = study_only;
     return run_study(study_path, options, std::cout, std::cerr);
   }
   std::cout << app.help();

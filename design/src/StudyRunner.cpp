@@ -1,5 +1,6 @@
 #include "design/StudyRunner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -113,6 +114,18 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     err << "design-study: " << e.what() << '\n';
     return 2;
   }
+  for (const auto& name : options.only) {
+    if (std::none_of(study.designs.begin(), study.designs.end(), [&](const auto& d) { return d.name == name; })) {
+      std::string names;
+      for (const auto& d : study.designs) names += (names.empty() ? "" : ", ") + d.name;
+      err << "design-study: " << study.path.string() << ": --only " << name
+          << ": the study has no design of that name (its designs: " << names << ")\n";
+      return 2;
+    }
+  }
+  auto selected = [&](const std::string& name) {
+    return options.only.empty() || std::find(options.only.begin(), options.only.end(), name) != options.only.end();
+  };
   const fs::path dir = options.output_override.empty() ? study.output_dir : options.output_override;
   out << "study " << study.name << ": " << study.designs.size() << " designs, "
       << study.material.name << ", particle radius " << study.fidelity.particle_radius_m
@@ -245,6 +258,7 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   std::vector<DesignResult> results;
   json designs = json::array();
   json run_timings = json::object();
+  std::vector<std::string> left_out;  // not among --only and without a finished run
   for (auto& st : stages) {
     PlowshareCell cell;
     try {
@@ -263,12 +277,20 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     std::optional<CellRunRecord> record;
     bool completed_publishing = false;
     const fs::path finished_in_flight = inflight / (st.name + ".json");
-    if (!options.rerun && fs::exists(finished_in_flight) && read_run_record(finished_in_flight, hash)) {
+    const bool rerun = options.rerun && selected(st.name);
+    if (!rerun && fs::exists(finished_in_flight) && read_run_record(finished_in_flight, hash)) {
       publish_finished_run(st.name);
       completed_publishing = true;
     }
-    if (!options.rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
+    if (!rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
     const bool reused = record.has_value();
+    if (!reused && !selected(st.name)) {
+      out << "  run " << st.name << ": not run (not among --only, and no finished run with these inputs)\n";
+      st.entry["simulation"] = "not run (not among --only)";
+      designs.push_back(st.entry);
+      left_out.push_back(st.name);
+      continue;
+    }
     LoadMetricSettings ms;
     ms.ramp_end_time_s = cell.ramp_end_time_s;
     ms.working_area_m2 = st.report.metrics.working_area_m2;
@@ -282,7 +304,7 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       out << "  run " << st.name << ": " << cell.grains
           << (cell.settings.clumps.empty() ? " particles (" : " clumps (")
           << short_number(cell.fill_mass_kg) << " kg), until t = " << study.fidelity.duration_s << " s\n";
-      if (options.rerun) clear_in_flight(st.name);
+      if (rerun) clear_in_flight(st.name);
       const fs::path checkpoint = inflight / (st.name + ".checkpoint");
       if (fs::exists(checkpoint))
         out << "    a checkpoint of an interrupted run is in runs/.inflight: continuing from it if its inputs are "
@@ -367,9 +389,19 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     results.push_back(std::move(r));
   }
 
-  // Strays (designs no longer in the study, stale files): listed first, then removed.
+  // Strays (designs no longer in the study, stale files): listed first, then removed. The
+  // runs in flight of designs left out by --only are kept for their turn.
+  auto kept_for_later = [&](const fs::path& file) {
+    const std::string f = file.filename().string();
+    return std::any_of(left_out.begin(), left_out.end(), [&](const std::string& name) {
+      if (f.rfind(name + ".", 0) != 0) return false;
+      const std::string ext = f.substr(name.size());
+      return ext == ".h5" || ext == ".xdmf" || ext == ".forcemap.xdmf" || ext == ".checkpoint" || ext == ".json";
+    });
+  };
   std::vector<fs::path> strays;
-  for (const auto& stray : fs::directory_iterator(inflight)) strays.push_back(stray.path());
+  for (const auto& stray : fs::directory_iterator(inflight))
+    if (!kept_for_later(stray.path())) strays.push_back(stray.path());
   for (const auto& stray : strays) fs::remove_all(stray);
 
   // Stage 3: ranking and promotion.
@@ -396,7 +428,9 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   }
   resolved["timings_s"]["runs"] = run_timings;
   write_study_json(designs, {{"geometry", "done"},
-                             {"simulation", "done"},
+                             {"simulation", left_out.empty() ? json("done")
+                                                             : json("partial: " + std::to_string(left_out.size()) +
+                                                                    " designs not run (--only)")},
                              {"ranking", "done"},
                              {"full_mixer",
                               {{"status", "pending: the full-mixer scenario is not built yet; nothing was run"},
@@ -405,6 +439,11 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   for (const auto& rd : ranked) {
     const auto& r = results[rd.result];
     out << "  " << rd.pareto_rank << "  " << r.name << (rd.promoted ? "  (promoted)" : "") << '\n';
+  }
+  if (!left_out.empty()) {
+    out << "not in the ranking (not among --only, not run yet):";
+    for (const auto& name : left_out) out << ' ' << name;
+    out << '\n';
   }
   out << "wrote " << (dir / "ranking.md").string() << ", ranking.csv, study.json, designs/, runs/\n";
   out << "full-mixer runs for the promoted designs: pending (that stage does not exist yet)\n";

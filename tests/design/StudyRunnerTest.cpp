@@ -176,6 +176,58 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
 
 // kill -9 in the middle of a run: started again, the study continues that run from its last
 // checkpoint and ends with the table of a study that never stopped.
+TEST(StudyRunner, OnlyRunsTheNamedDesignsAndKeepsTheOthersRunsInFlight) {
+  // A long study finished design by design in one folder: --only variant2 runs that design and
+  // ranks it alone, leaving the original out (its run in flight untouched); a second call
+  // without --only reuses variant2 and runs the original. An unknown name is refused.
+  const fs::path dir = fs::temp_directory_path() / "plowshare-study-only";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "study.toml") << kTinyStudy;
+  const fs::path results = dir / "results";
+  const fs::path inflight = results / "runs" / ".inflight";
+  fs::create_directories(inflight);
+  std::ofstream(inflight / "original.checkpoint") << "a run in flight";
+  std::ofstream(inflight / "stray.h5") << "not a design of the study";
+  StudyRunOptions only;
+  only.only = {"variant2"};
+  std::ostringstream out, err;
+  ASSERT_EQ(run_study(dir / "study.toml", only, out, err), 0) << err.str() << out.str();
+  EXPECT_NE(out.str().find("run original: not run (not among --only"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("run variant2: "), std::string::npos) << out.str();
+  EXPECT_FALSE(fs::exists(results / "runs" / "original.h5"));
+  EXPECT_TRUE(fs::exists(results / "runs" / "variant2.h5"));
+  EXPECT_TRUE(fs::exists(inflight / "original.checkpoint"));
+  EXPECT_FALSE(fs::exists(inflight / "stray.h5"));
+  EXPECT_EQ(count_of(read_file(results / "ranking.csv"), "\n"), 2u);  // header and variant2
+  {
+    std::ifstream in(results / "study.json");
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["designs"][0]["simulation"], "not run (not among --only)");
+    EXPECT_NE(j["stages"]["simulation"].get<std::string>().find("partial"), std::string::npos);
+  }
+
+  // The original's turn (the stand-in for its checkpoint removed first).
+  fs::remove(inflight / "original.checkpoint");
+  std::ostringstream rest;
+  ASSERT_EQ(run_study(dir / "study.toml", {}, rest, err), 0) << err.str() << rest.str();
+  EXPECT_EQ(count_of(rest.str(), ": reused (inputs unchanged"), 1u) << rest.str();
+  EXPECT_NE(rest.str().find("run original: "), std::string::npos);
+  EXPECT_EQ(count_of(read_file(results / "ranking.csv"), "\n"), 3u);
+  {
+    std::ifstream in(results / "study.json");
+    EXPECT_EQ(nlohmann::json::parse(in)["stages"]["simulation"], "done");
+  }
+
+  StudyRunOptions unknown;
+  unknown.only = {"variant3"};
+  std::ostringstream refused;
+  EXPECT_EQ(run_study(dir / "study.toml", unknown, out, refused), 2);
+  EXPECT_NE(refused.str().find("--only variant3"), std::string::npos) << refused.str();
+  EXPECT_NE(refused.str().find("original, variant2"), std::string::npos) << refused.str();
+  fs::remove_all(dir);
+}
+
 TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
   const fs::path dir = fs::temp_directory_path() / "plowshare-study-killed";
   fs::remove_all(dir);

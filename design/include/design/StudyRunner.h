@@ -8,6 +8,8 @@
 // nothing written before it is lost.
 #include <filesystem>
 #include <ostream>
+#include <string>
+#include <vector>
 
 namespace plowshare::design {
 
@@ -15,6 +17,10 @@ struct StudyRunOptions {
   std::filesystem::path output_override;  // --out DIR
   bool rerun = false;                     // --rerun: ignore finished runs
   bool designs_only = false;              // --designs-only: build, check and write, no runs
+  // --only NAME (repeatable): run only these designs; the others are reused when they have a
+  // finished run with unchanged inputs and left out of the table when not, their runs in flight
+  // kept. A long study can so be finished design by design in one output folder.
+  std::vector<std::string> only;
   double progress_every_wall_s = 10.0;
 };
 
