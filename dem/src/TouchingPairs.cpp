@@ -353,6 +353,16 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
   const PartnerLines partner_lines(p);
   // The list's end, not the block's: the next block's first partners are requested too.
   const std::uint32_t k_all = rows.back();
+  // A pair that was touching and is now apart loses its history.
+  auto forget = [&](std::uint32_t kl) {
+    state[kl] = {};
+    if (rolling) rolling[kl] = {};
+  };
+  // The partners of `lanes` list pairs kPartnerPrefetchPairs on from k0, while the list lasts.
+  auto request_partners_ahead = [&](std::uint32_t k0, std::uint32_t lanes) {
+    if (k0 + kPartnerPrefetchPairs + lanes <= k_all)
+      for (std::uint32_t l = 0; l < lanes; ++l) partner_lines.request(partner_of[k0 + kPartnerPrefetchPairs + l]);
+  };
   std::size_t n = 0;
   // One loop over the block's pairs rather than one per row: rows are a few pairs long, and
   // the end of each was a mispredicted branch.
@@ -361,7 +371,7 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
 #ifdef PLOWSHARE_COLLECT_SIMD
   // Spheres all alike, eight list pairs at a time: the distance test on columns of positions
   // (the same operations per lane, so the same outcomes) and the touching ones compressed into
-  // place. Pairs left apart that were touching lose their history as below.
+  // place. Pairs left apart that were touching lose their history (`forget`).
   if constexpr (kUniformSpheres) {
     const double rsum = uniform.radius_m + uniform.radius_m;
     const __m512d reach2 = _mm512_set1_pd(rsum * rsum);
@@ -384,16 +394,11 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
       n += std::size_t(__builtin_popcount(touching));
       const __m128i was = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(live + k));
       for (unsigned lost = _mm_test_epi8_mask(was, was) & ~unsigned(touching) & 0xffu; lost != 0;
-           lost &= lost - 1) {
-        const std::uint32_t kl = k + std::uint32_t(__builtin_ctz(lost));
-        state[kl] = {};
-        if (rolling) rolling[kl] = {};
-      }
+           lost &= lost - 1)
+        forget(k + std::uint32_t(__builtin_ctz(lost)));
       _mm_storel_epi64(reinterpret_cast<__m128i*>(live + k), _mm_maskz_set1_epi8(touching, 1));
       for (std::size_t l = 0; l < kPack; l += 2) __builtin_prefetch(&state[k + l], 1);
-      if (k + kPartnerPrefetchPairs + kPack <= k_all)
-        for (std::size_t l = 0; l < kPack; ++l)
-          partner_lines.request(partner_of[k + kPartnerPrefetchPairs + l]);
+      request_partners_ahead(k, kPack);
     }
   }
 #elif defined(PLOWSHARE_COLLECT_QUARTETS)
@@ -423,16 +428,12 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
       std::memcpy(&was_bytes, live + k, 4);
       const unsigned was = (was_bytes & 1u) | (was_bytes >> 7 & 2u) | (was_bytes >> 14 & 4u) |
                            (was_bytes >> 21 & 8u);
-      for (unsigned lost = was & ~touching; lost != 0; lost &= lost - 1) {
-        const std::uint32_t kl = k + std::uint32_t(__builtin_ctz(lost));
-        state[kl] = {};
-        if (rolling) rolling[kl] = {};
-      }
+      for (unsigned lost = was & ~touching; lost != 0; lost &= lost - 1)
+        forget(k + std::uint32_t(__builtin_ctz(lost)));
       std::memcpy(live + k, &kQuartetOutcomes.active_bytes[touching], 4);
       __builtin_prefetch(&state[k], 1);
       __builtin_prefetch(&state[k + 2], 1);
-      if (k + kPartnerPrefetchPairs + 4 <= k_all)
-        for (std::uint32_t l = 0; l < 4; ++l) partner_lines.request(partner_of[k + kPartnerPrefetchPairs + l]);
+      request_partners_ahead(k, 4);
     }
   }
 #endif
@@ -448,14 +449,11 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
     second[n] = j;
     n += touching ? 1 : 0;
     // Rarely true, and one branch: the outcome of the distance test alone is a coin toss.
-    if (live[k] & !touching) {
-      state[k] = {};
-      if (rolling) rolling[k] = {};
-    }
+    if (live[k] & !touching) forget(k);
     live[k] = touching ? 1 : 0;
     // The history array is larger than the caches: have its line on the way for pass 2.
     __builtin_prefetch(&state[k], 1);
-    if (k + kPartnerPrefetchPairs < k_all) partner_lines.request(partner_of[k + kPartnerPrefetchPairs]);
+    request_partners_ahead(k, 1);
   }
   count_ = n;
   return n;

@@ -240,10 +240,16 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   fs::create_directories(inflight);
   // The run in flight when a study was interrupted is continued from its checkpoint (when its
   // inputs are unchanged); whatever else the folder holds is cleared once the runs are done.
+  // Every file a design's run can leave in flight: its run files, checkpoint and record.
+  auto in_flight_files = [&](const std::string& name) {
+    std::vector<fs::path> files;
+    for (const char* ext : kRunFileExtensions) files.push_back(inflight / (name + ext));
+    files.push_back(inflight / (name + ".checkpoint"));
+    files.push_back(inflight / (name + ".json"));
+    return files;
+  };
   auto clear_in_flight = [&](const std::string& name) {
-    for (const char* ext : kRunFileExtensions) fs::remove(inflight / (name + ext));
-    fs::remove(inflight / (name + ".checkpoint"));
-    fs::remove(inflight / (name + ".json"));
+    for (const fs::path& f : in_flight_files(name)) fs::remove(f);
   };
   // A finished run is published in this order: its record is written into the in-flight folder
   // (the mark that the run is done), the old record in runs/ is removed, the run's files are
@@ -391,17 +397,12 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
 
   // Strays (designs no longer in the study, stale files): listed first, then removed. The
   // runs in flight of designs left out by --only are kept for their turn.
-  auto kept_for_later = [&](const fs::path& file) {
-    const std::string f = file.filename().string();
-    return std::any_of(left_out.begin(), left_out.end(), [&](const std::string& name) {
-      if (f.rfind(name + ".", 0) != 0) return false;
-      const std::string ext = f.substr(name.size());
-      return ext == ".h5" || ext == ".xdmf" || ext == ".forcemap.xdmf" || ext == ".checkpoint" || ext == ".json";
-    });
-  };
+  std::vector<fs::path> kept;
+  for (const auto& name : left_out)
+    for (const fs::path& f : in_flight_files(name)) kept.push_back(f);
   std::vector<fs::path> strays;
   for (const auto& stray : fs::directory_iterator(inflight))
-    if (!kept_for_later(stray.path())) strays.push_back(stray.path());
+    if (std::find(kept.begin(), kept.end(), stray.path()) == kept.end()) strays.push_back(stray.path());
   for (const auto& stray : strays) fs::remove_all(stray);
 
   // Stage 3: ranking and promotion.

@@ -33,6 +33,16 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
+nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_file(p)); }
+
+// A fresh folder of that name in the temporary directory.
+fs::path empty_folder(const char* name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -71,9 +81,7 @@ preset = "variant2"
 }  // namespace
 
 TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
-  const fs::path dir = fs::temp_directory_path() / "plowshare-study-run";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("plowshare-study-run");
   std::ofstream(dir / "study.toml") << kTinyStudy;
   const fs::path results = dir / "results";
   std::ostringstream out, err;
@@ -89,10 +97,7 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
   }
   EXPECT_TRUE(fs::is_empty(results / "runs" / ".inflight"));
 
-  auto study_json = [&] {
-    std::ifstream in(results / "study.json");
-    return nlohmann::json::parse(in);
-  };
+  auto study_json = [&] { return read_json(results / "study.json"); };
   const auto j = study_json();
   EXPECT_EQ(j["stages"]["simulation"], "done");
   EXPECT_EQ(j["stages"]["full_mixer"]["promoted"].size(), 1u);
@@ -180,9 +185,7 @@ TEST(StudyRunner, OnlyRunsTheNamedDesignsAndKeepsTheOthersRunsInFlight) {
   // A long study finished design by design in one folder: --only variant2 runs that design and
   // ranks it alone, leaving the original out (its run in flight untouched); a second call
   // without --only reuses variant2 and runs the original. An unknown name is refused.
-  const fs::path dir = fs::temp_directory_path() / "plowshare-study-only";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("plowshare-study-only");
   std::ofstream(dir / "study.toml") << kTinyStudy;
   const fs::path results = dir / "results";
   const fs::path inflight = results / "runs" / ".inflight";
@@ -200,12 +203,9 @@ TEST(StudyRunner, OnlyRunsTheNamedDesignsAndKeepsTheOthersRunsInFlight) {
   EXPECT_TRUE(fs::exists(inflight / "original.checkpoint"));
   EXPECT_FALSE(fs::exists(inflight / "stray.h5"));
   EXPECT_EQ(count_of(read_file(results / "ranking.csv"), "\n"), 2u);  // header and variant2
-  {
-    std::ifstream in(results / "study.json");
-    const auto j = nlohmann::json::parse(in);
-    EXPECT_EQ(j["designs"][0]["simulation"], "not run (not among --only)");
-    EXPECT_NE(j["stages"]["simulation"].get<std::string>().find("partial"), std::string::npos);
-  }
+  const auto partial = read_json(results / "study.json");
+  EXPECT_EQ(partial["designs"][0]["simulation"], "not run (not among --only)");
+  EXPECT_NE(partial["stages"]["simulation"].get<std::string>().find("partial"), std::string::npos);
 
   // The original's turn (the stand-in for its checkpoint removed first).
   fs::remove(inflight / "original.checkpoint");
@@ -214,10 +214,7 @@ TEST(StudyRunner, OnlyRunsTheNamedDesignsAndKeepsTheOthersRunsInFlight) {
   EXPECT_EQ(count_of(rest.str(), ": reused (inputs unchanged"), 1u) << rest.str();
   EXPECT_NE(rest.str().find("run original: "), std::string::npos);
   EXPECT_EQ(count_of(read_file(results / "ranking.csv"), "\n"), 3u);
-  {
-    std::ifstream in(results / "study.json");
-    EXPECT_EQ(nlohmann::json::parse(in)["stages"]["simulation"], "done");
-  }
+  EXPECT_EQ(read_json(results / "study.json")["stages"]["simulation"], "done");
 
   StudyRunOptions unknown;
   unknown.only = {"variant3"};
@@ -229,8 +226,7 @@ TEST(StudyRunner, OnlyRunsTheNamedDesignsAndKeepsTheOthersRunsInFlight) {
 }
 
 TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
-  const fs::path dir = fs::temp_directory_path() / "plowshare-study-killed";
-  fs::remove_all(dir);
+  const fs::path dir = empty_folder("plowshare-study-killed");
   fs::create_directories(dir / "whole");
   fs::create_directories(dir / "killed");
   std::string study = replaced(kTinyStudy, "[[design]]\npreset = \"variant2\"\n", "");
@@ -276,15 +272,12 @@ TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
   EXPECT_NE(again.str().find("a checkpoint of an interrupted run is in runs/.inflight"), std::string::npos);
   EXPECT_EQ(read_file(dir / "killed" / "results" / "ranking.csv"), read_file(dir / "whole" / "results" / "ranking.csv"));
   EXPECT_TRUE(fs::is_empty(dir / "killed" / "results" / "runs" / ".inflight"));
-  std::ifstream in(dir / "killed" / "results" / "study.json");
-  const auto j = nlohmann::json::parse(in);
+  const auto j = read_json(dir / "killed" / "results" / "study.json");
   EXPECT_EQ(j["designs"][0]["simulation"]["continued_at_s"].size(), continued ? 1u : 0u);
 }
 
 TEST(StudyRunner, CornStarchClumpsRunInTheCell) {
-  const fs::path dir = fs::temp_directory_path() / "plowshare-study-starch";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("plowshare-study-starch");
   std::string study = replaced(kTinyStudy, "library = \"baking_soda\"", "library = \"corn_starch\"");
   study = replaced(study, "[[design]]\npreset = \"variant2\"\n", "");
   study = replaced(study, "[cell]\n", "[cell]\nbulk_fill_fraction = 0.05\n");  // ~150 grains
@@ -292,8 +285,7 @@ TEST(StudyRunner, CornStarchClumpsRunInTheCell) {
   std::ostringstream out, err;
   ASSERT_EQ(run_study(dir / "study.toml", {}, out, err), 0) << err.str() << out.str();
   EXPECT_NE(out.str().find(" clumps ("), std::string::npos) << out.str();
-  std::ifstream in(dir / "results" / "study.json");
-  const auto j = nlohmann::json::parse(in);
+  const auto j = read_json(dir / "results" / "study.json");
   ASSERT_EQ(j["designs"].size(), 1u);
   const auto& sim = j["designs"][0]["simulation"];
   EXPECT_EQ(sim["grain_shape"], "clump");
@@ -306,9 +298,7 @@ TEST(StudyRunner, CornStarchClumpsRunInTheCell) {
 }
 
 TEST(StudyRunner, WritesEveryDesignAndTheResolvedStudy) {
-  const fs::path dir = fs::temp_directory_path() / "plowshare-study-runner";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("plowshare-study-runner");
   plowshare::geometry::write_mesh(
       plowshare::geometry::make_box_mesh({0.2, 0.0, 0.0}, {0.05, 0.2, 0.01}, 0.01), dir / "paddle.stl");
   std::ofstream(dir / "study.toml") << R"(
@@ -337,8 +327,7 @@ vary = { tilt_deg = [25, 35] }
     EXPECT_TRUE(fs::exists(dir / "results" / "designs" / (std::string(name) + ".stl"))) << name;
     EXPECT_TRUE(fs::exists(dir / "results" / "designs" / (std::string(name) + ".ply"))) << name;
   }
-  std::ifstream in(dir / "results" / "study.json");
-  const auto j = nlohmann::json::parse(in);
+  const auto j = read_json(dir / "results" / "study.json");
   EXPECT_EQ(j["material"]["name"], "corn_starch");
   ASSERT_EQ(j["designs"].size(), 4u);
   EXPECT_DOUBLE_EQ(j["designs"][0]["parameters"]["sweep_angle_deg"].get<double>(), 30.0);
