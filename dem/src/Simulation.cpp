@@ -410,9 +410,15 @@ void Simulation::find_uniform_spheres() {
   const ParticleStore& p = particles_;
   uniform_spheres_ = {};
   if (p.size() == 0) return;
-  for (std::size_t i = 1; i < p.size(); ++i)
-    if (p.radius[i] != p.radius[0] || p.mass[i] != p.mass[0]) return;
-  uniform_spheres_ = {true, p.radius[0], p.mass[0]};
+  bool alike = true;
+  bool one_material = true;
+  for (std::size_t i = 1; i < p.size(); ++i) {
+    alike &= p.radius[i] == p.radius[0] && p.mass[i] == p.mass[0];
+    one_material &= p.material[i] == p.material[0];
+  }
+  if (alike) uniform_spheres_ = {true, p.radius[0], p.mass[0]};
+  uniform_spheres_.one_material = one_material;
+  uniform_spheres_.material = p.material[0];
 }
 
 void Simulation::find_face_candidates() {

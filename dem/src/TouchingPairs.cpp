@@ -18,6 +18,10 @@
 #include <cstring>
 #define PLOWSHARE_COLLECT_QUARTETS 1
 #endif
+#if defined(__AVX__) && !defined(PLOWSHARE_PACK_TRANSPOSE)
+#include <immintrin.h>
+#define PLOWSHARE_PACK_QUARTETS 1
+#endif
 
 #include "dem/ContactKernel.h"
 #include "dem/HertzNormal.h"
@@ -134,6 +138,63 @@ inline void store_columns3(double* pack, std::size_t field, const __m512d& x, co
 }
 static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
 static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
+#endif
+
+#ifdef PLOWSHARE_PACK_QUARTETS
+// Without AVX-512, a pack's inputs move in and its histories out four contacts at a time: four
+// rows of (x, y, z[, w]) become columns of four by 128-bit loads and unpacks (no lane-crossing
+// permute, which Zen 1 splits into many operations), and back. The copy lane by lane took 23 %
+// of the box bench there, in two scalar memory operations per double. Data movement only: the
+// bits are those of the scalar copy.
+struct Quartet {
+  __m256d x, y, z, w;
+};
+// [r0 r2] and [r1 r3] of the two doubles at `offset` in each row.
+inline __m256d rows_0_2(const double* r0, const double* r2) {
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r0)), _mm_loadu_pd(r2), 1);
+}
+inline __m256d scalars_0_2(const double* r0, const double* r2) {
+  return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_sd(r0)), _mm_load_sd(r2), 1);
+}
+// x, y and z of four particles' vectors (w is not read: the last vector ends the array).
+inline Quartet vector_quartet(const Vec3* __restrict v, const std::uint32_t* __restrict index) {
+  const double* r0 = &v[index[0]].x;
+  const double* r1 = &v[index[1]].x;
+  const double* r2 = &v[index[2]].x;
+  const double* r3 = &v[index[3]].x;
+  const __m256d xy02 = rows_0_2(r0, r2), xy13 = rows_0_2(r1, r3);
+  const __m256d z02 = scalars_0_2(r0 + 2, r2 + 2), z13 = scalars_0_2(r1 + 2, r3 + 2);
+  return {_mm256_unpacklo_pd(xy02, xy13), _mm256_unpackhi_pd(xy02, xy13),
+          _mm256_unpacklo_pd(z02, z13), _mm256_setzero_pd()};
+}
+// All four doubles of four 32-byte rows.
+inline Quartet row_quartet(const double* r0, const double* r1, const double* r2, const double* r3) {
+  const __m256d xy02 = rows_0_2(r0, r2), xy13 = rows_0_2(r1, r3);
+  const __m256d zw02 = rows_0_2(r0 + 2, r2 + 2), zw13 = rows_0_2(r1 + 2, r3 + 2);
+  return {_mm256_unpacklo_pd(xy02, xy13), _mm256_unpackhi_pd(xy02, xy13),
+          _mm256_unpacklo_pd(zw02, zw13), _mm256_unpackhi_pd(zw02, zw13)};
+}
+inline void store_rows(const Quartet& q, double* r0, double* r1, double* r2, double* r3) {
+  const __m256d xy02 = _mm256_unpacklo_pd(q.x, q.y), xy13 = _mm256_unpackhi_pd(q.x, q.y);
+  const __m256d zw02 = _mm256_unpacklo_pd(q.z, q.w), zw13 = _mm256_unpackhi_pd(q.z, q.w);
+  _mm_storeu_pd(r0, _mm256_castpd256_pd128(xy02));
+  _mm_storeu_pd(r0 + 2, _mm256_castpd256_pd128(zw02));
+  _mm_storeu_pd(r1, _mm256_castpd256_pd128(xy13));
+  _mm_storeu_pd(r1 + 2, _mm256_castpd256_pd128(zw13));
+  _mm_storeu_pd(r2, _mm256_extractf128_pd(xy02, 1));
+  _mm_storeu_pd(r2 + 2, _mm256_extractf128_pd(zw02, 1));
+  _mm_storeu_pd(r3, _mm256_extractf128_pd(xy13, 1));
+  _mm_storeu_pd(r3 + 2, _mm256_extractf128_pd(zw13, 1));
+}
+// Three columns of four into lanes [l, l + 4) of a pack's field.
+inline void store_quartet3(double* pack, std::size_t field, std::size_t l, const __m256d& x,
+                           const __m256d& y, const __m256d& z) {
+  _mm256_storeu_pd(pack + field * kPack + l, x);
+  _mm256_storeu_pd(pack + (field + 1) * kPack + l, y);
+  _mm256_storeu_pd(pack + (field + 2) * kPack + l, z);
+}
+static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
+static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3 && kPack % 4 == 0);
 #endif
 
 #ifdef PLOWSHARE_COLLECT_QUARTETS
@@ -557,6 +618,30 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     store_columns3(pack, kTx, hc.x, hc.y, hc.z);
     _mm512_storeu_pd(pack + kAge * kPack, hc.w);
   }
+#elif defined(PLOWSHARE_PACK_QUARTETS)
+  for (; c_begin + 4 <= count; c_begin += 4) {
+    double* pack = packs + (c_begin / kPack) * kPackDoubles;
+    const std::size_t l = c_begin % kPack;
+    const std::uint32_t* pi = first + c_begin;
+    const std::uint32_t* pj = second + c_begin;
+    const Quartet xi = vector_quartet(position, pi);
+    const Quartet xj = vector_quartet(position, pj);
+    store_quartet3(pack, kDx, l, _mm256_sub_pd(xj.x, xi.x), _mm256_sub_pd(xj.y, xi.y),
+                   _mm256_sub_pd(xj.z, xi.z));
+    const Quartet vi = vector_quartet(velocity, pi);
+    store_quartet3(pack, kVix, l, vi.x, vi.y, vi.z);
+    const Quartet vj = vector_quartet(velocity, pj);
+    store_quartet3(pack, kVjx, l, vj.x, vj.y, vj.z);
+    const Quartet wi = vector_quartet(omega, pi);
+    store_quartet3(pack, kWix, l, wi.x, wi.y, wi.z);
+    const Quartet wj = vector_quartet(omega, pj);
+    store_quartet3(pack, kWjx, l, wj.x, wj.y, wj.z);
+    const std::uint32_t* k = list_index + c_begin;
+    const Quartet h = row_quartet(&state[k[0]].tangential_m.x, &state[k[1]].tangential_m.x,
+                                  &state[k[2]].tangential_m.x, &state[k[3]].tangential_m.x);
+    store_quartet3(pack, kTx, l, h.x, h.y, h.z);
+    _mm256_storeu_pd(pack + kAge * kPack + l, h.w);
+  }
 #endif
   for (std::size_t c = c_begin; c < count; ++c) {
     const std::uint32_t i = first[c];
@@ -572,28 +657,33 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     store(pack, kTx, l, s.tangential_m);
     pack[kAge * kPack + l] = s.age_s;
   }
-  // The scalars of each contact: radius and mass (unless all alike) and the coefficient row.
-  bool one_set = true;
-  for (std::size_t c = 0; c < count; ++c) {
-    const std::uint32_t i = first[c];
-    const std::uint32_t j = second[c];
-    if (!uniform.alike) {
+  // The scalars of each contact: radius and mass unless all spheres are alike, and the row of
+  // coefficients unless all are of one material (then every pair has that material's row, and
+  // the loop over the contacts' materials, 2 % of the box bench on Zen 1, is not needed).
+  if (!uniform.alike)
+    for (std::size_t c = 0; c < count; ++c) {
       double* pack = packs + (c / kPack) * kPackDoubles;
       const std::size_t l = c % kPack;
-      pack[kRi * kPack + l] = radius[i];
-      pack[kRj * kPack + l] = radius[j];
-      pack[kMi * kPack + l] = mass[i];
-      pack[kMj * kPack + l] = mass[j];
+      pack[kRi * kPack + l] = radius[first[c]];
+      pack[kRj * kPack + l] = radius[second[c]];
+      pack[kMi * kPack + l] = mass[first[c]];
+      pack[kMj * kPack + l] = mass[second[c]];
     }
-    pair_coefficients[c] = material[i] * material_count + material[j];
-    one_set &= pair_coefficients[c] == pair_coefficients[0];
+  bool one_set = true;
+  if (uniform.one_material) {
+    pair_coefficients[0] = uniform.material * material_count + uniform.material;
+  } else {
+    for (std::size_t c = 0; c < count; ++c) {
+      pair_coefficients[c] = material[first[c]] * material_count + material[second[c]];
+      one_set &= pair_coefficients[c] == pair_coefficients[0];
+    }
   }
   // The last pack is filled up with copies of the last contact; their results are dropped.
   const std::size_t pack_count = (count_ + kPack - 1) / kPack;
   for (std::size_t c = count_; c < pack_count * kPack; ++c) {
     for (std::size_t f = 0; f < TouchingPairs::kLaneCount; ++f)
       lane(packs, c, f) = lane(packs, count_ - 1, f);
-    pair_coefficients_[c] = pair_coefficients_[count_ - 1];
+    if (!one_set) pair_coefficients_[c] = pair_coefficients_[count_ - 1];
   }
   const bool damped = models.damping != DampingModel::none;
   // Every pair of the block of one material pair (one particle material in the run, or a
@@ -618,6 +708,16 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     to_rows(hc, h);
     for (std::size_t l = 0; l < kPack; ++l)
       _mm256_store_pd(&state[list_index[c_written + l]].tangential_m.x, h[l]);
+  }
+#elif defined(PLOWSHARE_PACK_QUARTETS)
+  for (; c_written + 4 <= count_; c_written += 4) {
+    const double* pack = packs + (c_written / kPack) * kPackDoubles;
+    const std::size_t l = c_written % kPack;
+    const Quartet h{_mm256_loadu_pd(pack + kTx * kPack + l), _mm256_loadu_pd(pack + kTy * kPack + l),
+                    _mm256_loadu_pd(pack + kTz * kPack + l), _mm256_loadu_pd(pack + kAge * kPack + l)};
+    const std::uint32_t* k = list_index + c_written;
+    store_rows(h, &state[k[0]].tangential_m.x, &state[k[1]].tangential_m.x,
+               &state[k[2]].tangential_m.x, &state[k[3]].tangential_m.x);
   }
 #endif
   for (std::size_t c = c_written; c < count_; ++c) {

@@ -11,11 +11,14 @@
 
 namespace plowshare::dem {
 
-// Every sphere of the run alike (one radius, one mass): found at each neighbour-list rebuild.
+// Every sphere of the run alike (one radius, one mass), and whether all are of one material
+// (which): found at each neighbour-list rebuild.
 struct UniformSpheres {
   bool alike = false;
   double radius_m = 0.0;
   double mass_kg = 0.0;
+  bool one_material = false;
+  std::uint32_t material = 0;
 };
 
 // The sphere-pair contacts of a block of neighbour-list rows, taken in passes so that the
