@@ -17,7 +17,8 @@ target_link_libraries(dem PUBLIC OpenMP::OpenMP_CXX PRIVATE ${HDF5_LIBRARIES} Ei
 # give the same bits, and results do not depend on the instruction set (no reassociation, no
 # fast-math). The engine is built for the machine that builds it (native), where the batch kernel
 # runs four contacts per 256-bit instruction with AVX-512 or AVX2; set PLOWSHARE_DEM_ARCH (e.g.
-# x86-64-v2) to build for others.
-set(PLOWSHARE_DEM_ARCH "native" CACHE STRING "-march of the engine's Release build")
+# x86-64-v2) to build for others. The sanitizer (Debug) build takes the same -march, so that the
+# SIMD paths of the pair passes, which only such a build selects, run under the sanitizers too.
+set(PLOWSHARE_DEM_ARCH "native" CACHE STRING "-march of the engine's builds")
 target_compile_options(dem PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off
-                       $<$<CONFIG:Release>:-O3 -march=${PLOWSHARE_DEM_ARCH}>)
+                       $<$<CONFIG:Release>:-O3> -march=${PLOWSHARE_DEM_ARCH})

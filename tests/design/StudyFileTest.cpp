@@ -47,6 +47,12 @@ TEST(StudyFile, ShippedStudiesParse) {
   EXPECT_DOUBLE_EQ(sweep.designs.back().parameters.sweep_angle_deg, 50.0);
   EXPECT_EQ(read_study_file(studies / "paper" / "corn-starch.toml").material.shape,
             GrainShape::corn_starch_clump);
+  const StudyFile corn8 = read_study_file(studies / "corn-starch" / "sweep-8mm.toml");
+  EXPECT_EQ(corn8.material.shape, GrainShape::corn_starch_clump);
+  ASSERT_EQ(corn8.designs.size(), 2u);
+  EXPECT_EQ(corn8.designs.back().name, "variant2");
+  EXPECT_DOUBLE_EQ(corn8.fidelity.particle_radius_m, 0.008);
+  EXPECT_EQ(corn8.fidelity.revolutions_averaged, 6);
   for (const char* level : {"sweep-5mm.toml", "sweep-4mm.toml"}) {
     const StudyFile f = read_study_file(studies / "fidelity" / level);
     EXPECT_EQ(f.designs.size(), 3u) << level;
