@@ -37,13 +37,39 @@ double place_members(const BodyStore& b, std::size_t k, const ClumpTemplate& t,
     const std::uint32_t i = index_of_id[first + m];
     const Vec3 r = q.rotate(t.members[m].centre_m);
     if (reference) {
-      p.position[i] = x + r;
-      max_d2 = std::max(max_d2, norm2(p.position[i] - (*reference)[i]));
+      // The reference is read before the position is stored: both arrays sit at the same offset
+      // within their pages, and a load behind a store to the same page offset waits for it
+      // (4K aliasing); read after the store it was half the time of the body loop.
+      const Vec3 before = (*reference)[i];
+      const Vec3 placed = x + r;
+      p.position[i] = placed;
+      max_d2 = std::max(max_d2, norm2(placed - before));
     }
     p.velocity[i] = v + cross(w, r);
     p.omega[i] = w;
   }
   return max_d2;
+}
+
+// The particles are sorted by cell, so a body's members lie scattered through their arrays and
+// each member a body loop touches is a cache miss unless its lines are requested some bodies
+// ahead (the body loops were a fifth of a corn starch cell run, most of it waiting on those
+// loads). `lines` are the member arrays the loop reads or writes.
+constexpr long long kMemberPrefetchBodies = 8;
+// Always inlined: GCC finds a function of prefetches alone free of side effects and drops the
+// calls to it.
+template <std::size_t kArrays>
+[[gnu::always_inline]] inline void request_member_lines(const BodyStore& b, long long k, long long nb,
+                                 const std::vector<std::uint32_t>& index_of_id,
+                                 const Vec3* const (&lines)[kArrays]) {
+  const long long ahead = k + kMemberPrefetchBodies;
+  if (ahead >= nb) return;
+  const std::uint32_t first = b.first_member_id[std::size_t(ahead)];
+  const std::uint32_t count = b.member_count[std::size_t(ahead)];
+  for (std::uint32_t m = 0; m < count; ++m) {
+    const std::uint32_t i = index_of_id[first + m];
+    for (const Vec3* a : lines) __builtin_prefetch(a + i, 1, 3);
+  }
 }
 
 }  // namespace
@@ -110,8 +136,11 @@ double Simulation::kick_drift_bodies(double h, double dt) {
   const auto& templates = settings_.clump_templates;
   const long long nb = (long long)b.size();
   double max_d2 = 0.0;
+  const Vec3* const lines[] = {particles_.position.data(), reference_position_.data(),
+                               particles_.velocity.data(), particles_.omega.data()};
 #pragma omp parallel for schedule(static) num_threads(active_threads_) reduction(max : max_d2)
   for (long long k = 0; k < nb; ++k) {
+    request_member_lines(b, k, nb, index_of_id_, lines);
     b.velocity[k] += h * (b.force[k] * b.inv_mass[k] + g);
     b.body_momentum[k] += h * b.orientation[k].rotate_inverse(b.torque[k]);
     b.position[k] += dt * b.velocity[k];
@@ -127,8 +156,10 @@ void Simulation::kick_bodies(double h) {
   const Vec3 g = settings_.gravity_m_s2;
   const auto& templates = settings_.clump_templates;
   const long long nb = (long long)b.size();
+  const Vec3* const lines[] = {particles_.velocity.data(), particles_.omega.data()};
 #pragma omp parallel for schedule(static) num_threads(active_threads_)
   for (long long k = 0; k < nb; ++k) {
+    request_member_lines(b, k, nb, index_of_id_, lines);
     b.velocity[k] += h * (b.force[k] * b.inv_mass[k] + g);
     b.body_momentum[k] += h * b.orientation[k].rotate_inverse(b.torque[k]);
     place_members(b, std::size_t(k), templates[b.template_index[k]], index_of_id_, particles_, nullptr);
@@ -139,8 +170,10 @@ void Simulation::reduce_body_forces() {
   BodyStore& b = bodies_;
   const ParticleStore& p = particles_;
   const long long nb = (long long)b.size();
+  const Vec3* const lines[] = {p.force.data(), p.torque.data(), p.position.data()};
 #pragma omp parallel for schedule(static) num_threads(active_threads_)
   for (long long k = 0; k < nb; ++k) {
+    request_member_lines(b, k, nb, index_of_id_, lines);
     const Vec3 x = b.position[k];
     const std::uint32_t first = b.first_member_id[k];
     Vec3 f{}, t{};

@@ -62,7 +62,9 @@ struct PartnerLines {
         omega(p.omega.data()),
         force(p.force.data()),
         torque(p.torque.data()) {}
-  void request(std::uint32_t j) const {
+  // Always inlined: a function of prefetches alone has no side effects to GCC, which then drops
+  // the calls to it (the lambda below lost every read prefetch that way in 736ff67).
+  [[gnu::always_inline]] void request(std::uint32_t j) const {
     __builtin_prefetch(position + j, 0, 3);
     __builtin_prefetch(velocity + j, 0, 3);
     __builtin_prefetch(omega + j, 0, 3);
@@ -420,7 +422,7 @@ std::size_t TouchingPairs::collect_rows(const ParticleStore& p,
     if (rolling) rolling[kl] = {};
   };
   // The partners of `lanes` list pairs kPartnerPrefetchPairs on from k0, while the list lasts.
-  auto request_partners_ahead = [&](std::uint32_t k0, std::uint32_t lanes) {
+  auto request_partners_ahead = [&](std::uint32_t k0, std::uint32_t lanes) __attribute__((always_inline)) {
     if (k0 + kPartnerPrefetchPairs + lanes <= k_all)
       for (std::uint32_t l = 0; l < lanes; ++l) partner_lines.request(partner_of[k0 + kPartnerPrefetchPairs + l]);
   };
