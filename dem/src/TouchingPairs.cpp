@@ -76,6 +76,11 @@ struct PartnerLines {
 // about 2 % less than 64, 8 pairs 2 % less than 16; 32 and 128 within 1 % of 64).
 constexpr std::uint32_t kPartnerPrefetchPairs = 64;
 
+// The SIMD moves of histories (AVX-512 and AVX) take a PairHistory as one 32-byte row and the
+// pack's history fields as its four columns, in quartets of lanes.
+static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
+static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3 && kPack % 4 == 0);
+
 inline double& lane(double* packs, std::size_t c, std::size_t field) {
   return packs[(c / kPack) * kPackDoubles + field * kPack + c % kPack];
 }
@@ -138,8 +143,6 @@ inline void store_columns3(double* pack, std::size_t field, const __m512d& x, co
   _mm512_storeu_pd(pack + (field + 1) * kPack, y);
   _mm512_storeu_pd(pack + (field + 2) * kPack, z);
 }
-static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
-static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
 #endif
 
 #ifdef PLOWSHARE_PACK_QUARTETS
@@ -151,10 +154,11 @@ static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3);
 struct Quartet {
   __m256d x, y, z, w;
 };
-// [r0 r2] and [r1 r3] of the two doubles at `offset` in each row.
+// The two doubles at r0 in the low half and the two at r2 in the high half.
 inline __m256d rows_0_2(const double* r0, const double* r2) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(r0)), _mm_loadu_pd(r2), 1);
 }
+// The double at r0 and the one at r2, one in each half.
 inline __m256d scalars_0_2(const double* r0, const double* r2) {
   return _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_load_sd(r0)), _mm_load_sd(r2), 1);
 }
@@ -195,8 +199,6 @@ inline void store_quartet3(double* pack, std::size_t field, std::size_t l, const
   _mm256_storeu_pd(pack + (field + 1) * kPack + l, y);
   _mm256_storeu_pd(pack + (field + 2) * kPack + l, z);
 }
-static_assert(sizeof(PairHistory) == 4 * sizeof(double) && alignof(PairHistory) == 32);
-static_assert(kTy == kTx + 1 && kTz == kTx + 2 && kAge == kTx + 3 && kPack % 4 == 0);
 #endif
 
 #ifdef PLOWSHARE_COLLECT_QUARTETS
