@@ -228,6 +228,7 @@ class CellMeasurement : public dem::Observer {
     p.particles = sim.particles().size();
     p.particle_steps_per_s = wall > 0.0 ? done * double(p.particles) / wall : 0.0;
     p.seconds_left = done > 0.0 ? wall / done * (double(total_steps_) - double(sim.step_count())) : 0.0;
+    p.load_history = &rec_.history;
     rs_.progress(p);
   }
 

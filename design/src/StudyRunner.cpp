@@ -11,6 +11,7 @@
 #include "design/PlowshareCell.h"
 #include "design/PlowshareCellRun.h"
 #include "design/RankingTable.h"
+#include "design/RevolutionReport.h"
 #include "design/StudyFile.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
@@ -326,11 +327,13 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       rs.checkpoint_every_s = study.fidelity.checkpoint_interval_s;
       rs.run_tag = hash;
       const std::string name = st.name;
-      rs.progress = [&out, name](const CellProgress& p) {
+      RevolutionReport revolutions(name, ms);
+      rs.progress = [&out, name, &revolutions](const CellProgress& p) {
         out << "    " << name << ": t " << short_number(p.simulated_time_s, "%.2f") << " / "
             << short_number(p.end_time_s, "%.2f") << " s, " << short_number(p.particle_steps_per_s)
             << " particle-steps/s, " << short_number(p.seconds_left, "%.0f") << " s left\n"
             << std::flush;
+        if (p.load_history) revolutions.update(out, *p.load_history);
       };
       try {
         record = run_plowshare_cell(cell, rs);

@@ -5,41 +5,22 @@
 #include <cmath>
 #include <numbers>
 
+#include "../support/SyntheticLoadHistory.h"
 #include "design/PlowshareLoadMetrics.h"
 
 using namespace plowshare::design;
+using plowshare::test::load_history;
+using plowshare::test::rod_angle;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-
-// The paper's shaft: 9.4248 rad/s2 for 2 s, then 18.8496 rad/s. The rod starts at angle 0.
-double rod_angle(double t) {
-  const double alpha = 9.4248, ramp = 2.0;
-  return t < ramp ? 0.5 * alpha * t * t : 0.5 * alpha * ramp * ramp + alpha * ramp * (t - ramp);
-}
-
-// A bump centred on the bottom position (rod down, angle pi/2 + 2 pi n) with a given height
-// for revolution n (counted from the first rod-up instant after the ramp).
-std::vector<LoadSample> history(double duration_s, double dt, double moment_base,
-                                double (*peak_of_turn)(int), double left, double right) {
-  std::vector<LoadSample> h;
-  for (double t = 0.0; t <= duration_s; t += dt) {
-    const double a = rod_angle(t);
-    const double from_bottom = std::remainder(a - 0.5 * kPi, 2.0 * kPi);
-    const int turn = static_cast<int>(std::floor((a - 1.5 * kPi) / (2.0 * kPi)));
-    const double bump = std::exp(-from_bottom * from_bottom / (0.3 * 0.3));
-    const double peak = peak_of_turn(turn);
-    h.push_back({t, a, moment_base + peak * bump, 10.0 * bump, left * bump, right * bump});
-  }
-  return h;
-}
 
 double constant_peak(int) { return 80.0; }
 double growing_peak(int turn) { return 60.0 + 10.0 * turn; }
 }  // namespace
 
 TEST(PlowshareLoadMetrics, KnownPeakBottomValuesAndRatios) {
-  const auto h = history(2.0 + 3.2 / 3.0, 2e-5, 10.0, constant_peak, 200.0, -190.0);
+  const auto h = load_history(2.0 + 3.2 / 3.0, 2e-5, 10.0, constant_peak, 200.0, -190.0);
   LoadMetricSettings s;
   s.working_area_m2 = 0.01748;
   s.axial_width_m = 0.2534;
@@ -65,7 +46,7 @@ TEST(PlowshareLoadMetrics, KnownPeakBottomValuesAndRatios) {
 TEST(PlowshareLoadMetrics, SpreadOverRevolutionsAndRampExcluded) {
   // Peaks 60 + 10 n in revolution n; during the ramp (turns < 0) the formula gives less than
   // 60, and a huge spike before t = 2 s must not count.
-  auto h = history(2.0 + 4.8 / 3.0, 2e-5, 0.0, growing_peak, 100.0, -100.0);
+  auto h = load_history(2.0 + 4.8 / 3.0, 2e-5, 0.0, growing_peak, 100.0, -100.0);
   h[1000].moment_nm = 1e6;
   LoadMetricSettings s;
   s.working_area_m2 = 1.0;
@@ -102,7 +83,7 @@ TEST(PlowshareLoadMetrics, RatioOfMaximaDiffersFromRatioAtTheSameInstant) {
 }
 
 TEST(PlowshareLoadMetrics, SmoothingLowersANoiseSpike) {
-  auto h = history(3.5, 1e-4, 10.0, constant_peak, 100.0, -100.0);
+  auto h = load_history(3.5, 1e-4, 10.0, constant_peak, 100.0, -100.0);
   for (std::size_t i = 0; i < h.size(); i += 97) h[i].moment_nm += 50.0;  // sparse spikes
   LoadMetricSettings s;
   s.working_area_m2 = 1.0;

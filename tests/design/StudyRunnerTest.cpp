@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <fstream>
@@ -124,6 +125,18 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
       EXPECT_GT(fz, 0.5 * p["mean_force_magnitude_n"].get<double>()) << d["name"] << " " << p["patch"];
     }
     EXPECT_GE(d["pareto_rank"].get<int>(), 1);
+  }
+  // Each revolution is shown as it completes, with the figures the run's summary gets.
+  for (const auto& d : j["designs"]) {
+    const std::string line_start = "    " + d["name"].get<std::string>() + ": revolution 1 of 1 (t ";
+    const auto at = out.str().find(line_start);
+    ASSERT_NE(at, std::string::npos) << out.str();
+    const std::string line = out.str().substr(at, out.str().find('\n', at) - at);
+    char moment[32];
+    std::snprintf(moment, sizeof moment, "moment max %.3g N m,",
+                  d["simulation"]["metrics"]["moment_max_nm"]["mean"].get<double>());
+    EXPECT_NE(line.find(moment), std::string::npos) << line;
+    EXPECT_EQ(line.find("means of"), std::string::npos) << line;  // one revolution: no means yet
   }
   const std::string ranking = read_file(results / "ranking.csv");
   EXPECT_EQ(count_of(ranking, "\n"), 3u) << ranking;  // header and two designs

@@ -24,6 +24,9 @@ struct CellProgress {
   double particle_steps_per_s = 0.0;
   double seconds_left = 0.0;
   std::size_t particles = 0;
+  // The blade's load history so far, valid during the call: a study reports each revolution's
+  // figures as the revolution completes, long before the run ends.
+  const std::vector<LoadSample>* load_history = nullptr;
 };
 
 struct CellRunSettings {

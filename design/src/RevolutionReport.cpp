@@ -1,0 +1,52 @@
+#include "design/RevolutionReport.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace plowshare::design {
+namespace {
+
+std::string number(double v, const char* format = "%.3g") {
+  char b[32];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+double mean_of_first(const std::vector<RevolutionMetrics>& revolutions, std::size_t n,
+                     double RevolutionMetrics::*metric) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) sum += revolutions[k].*metric;
+  return sum / double(n);
+}
+
+}  // namespace
+
+void RevolutionReport::update(std::ostream& out, const std::vector<LoadSample>& history) {
+  PlowshareLoadSummary so_far;
+  try {
+    so_far = summarize_plowshare_loads(history, settings_);
+  } catch (const std::invalid_argument&) {
+    return;  // the summary at the run's end reports the same error, with the design named
+  }
+  for (; reported_ < so_far.revolutions.size(); ++reported_) {
+    const RevolutionMetrics& r = so_far.revolutions[reported_];
+    out << "    " << design_ << ": revolution " << r.index + 1;
+    if (settings_.max_revolutions > 0) out << " of " << settings_.max_revolutions;
+    out << " (t " << number(r.start_time_s, "%.3f") << "-" << number(r.end_time_s, "%.3f")
+        << " s): moment max " << number(r.moment_max_nm) << " N m, at bottom "
+        << number(r.moment_at_bottom_nm) << " N m; lateral force max " << number(r.lateral_force_max_n)
+        << " N, at bottom " << number(r.lateral_force_at_bottom_n) << " N; force/moment at bottom "
+        << number(r.force_per_moment_at_bottom_1_m) << " 1/m";
+    const std::size_t n = reported_ + 1;
+    if (n > 1) {
+      out << "; means of " << n << ": moment max "
+          << number(mean_of_first(so_far.revolutions, n, &RevolutionMetrics::moment_max_nm))
+          << " N m, lateral force at bottom "
+          << number(mean_of_first(so_far.revolutions, n, &RevolutionMetrics::lateral_force_at_bottom_n))
+          << " N";
+    }
+    out << '\n' << std::flush;
+  }
+}
+
+}  // namespace plowshare::design
