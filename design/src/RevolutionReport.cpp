@@ -22,6 +22,7 @@ double mean_of_first(const std::vector<RevolutionMetrics>& revolutions, std::siz
 }  // namespace
 
 void RevolutionReport::update(std::ostream& out, const std::vector<LoadSample>& history) {
+  if (settings_.max_revolutions > 0 && reported_ >= std::size_t(settings_.max_revolutions)) return;
   PlowshareLoadSummary so_far;
   try {
     so_far = summarize_plowshare_loads(history, settings_);
@@ -30,6 +31,10 @@ void RevolutionReport::update(std::ostream& out, const std::vector<LoadSample>& 
   }
   for (; reported_ < so_far.revolutions.size(); ++reported_) {
     const RevolutionMetrics& r = so_far.revolutions[reported_];
+    // With a smoothing window, the last samples of a revolution are final only once the history
+    // reaches half a window past its end: shown then, the figures are those of the summary at
+    // the run's end.
+    if (history.back().time_s < r.end_time_s + 0.5 * settings_.smoothing_window_s) break;
     out << "    " << design_ << ": revolution " << r.index + 1;
     if (settings_.max_revolutions > 0) out << " of " << settings_.max_revolutions;
     out << " (t " << number(r.start_time_s, "%.3f") << "-" << number(r.end_time_s, "%.3f")

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -29,11 +30,22 @@ std::string formatted(const char* format, double v) {
   std::snprintf(b, sizeof b, format, v);
   return b;
 }
+
+// The turn of LoadSample s, as load_history counts it.
+int turn_of(const LoadSample& s) {
+  return int(std::floor((s.rod_angle_rad - 1.5 * std::numbers::pi) / (2.0 * std::numbers::pi)));
+}
 }  // namespace
 
 TEST(RevolutionReport, EachRevolutionOnceAsItCompletesWithTheMeansSoFar) {
-  // Four complete revolutions after the ramp (peaks 60 + 10 n), three of them evaluated.
-  const auto h = load_history(2.0 + 4.8 / 3.0, 1e-4, 0.0, growing_peak, 100.0, -100.0);
+  // Four complete revolutions after the ramp (moment peaks 60 + 10 n), three of them
+  // evaluated; each wing pushes 100 (1 + n / 2) N outward at the bottom, so that the lateral
+  // force at the bottom is 200 + 100 n N.
+  auto h = load_history(2.0 + 4.8 / 3.0, 1e-4, 0.0, growing_peak, 100.0, -100.0);
+  for (auto& s : h) {
+    s.left_wing_axial_force_n *= 1.0 + 0.5 * turn_of(s);
+    s.right_wing_axial_force_n *= 1.0 + 0.5 * turn_of(s);
+  }
   LoadMetricSettings s;
   s.working_area_m2 = 1.0;
   s.axial_width_m = 1.0;
@@ -59,18 +71,26 @@ TEST(RevolutionReport, EachRevolutionOnceAsItCompletesWithTheMeansSoFar) {
   const auto lines = lines_of(out.str());
   ASSERT_EQ(lines.size(), 3u) << out.str();
   const int first_turn = int(std::lround((full.revolutions[0].moment_max_nm - 60.0) / 10.0));
+  ASSERT_GE(first_turn, 0);
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string& line = lines[k];
+    const int n = first_turn + int(k);
+    const double moment = 60.0 + 10.0 * n, lateral = 200.0 + 100.0 * n;
     EXPECT_EQ(line.rfind("    v2: revolution " + std::to_string(k + 1) + " of 3 (t ", 0), 0u) << line;
-    EXPECT_NE(line.find(formatted("moment max %.3g N m,", 60.0 + 10.0 * (first_turn + int(k)))),
-              std::string::npos) << line;
-    // Both wings push 100 N outward at the bottom: 200 N sideways.
-    EXPECT_NE(line.find("at bottom 200 N;"), std::string::npos) << line;
+    EXPECT_NE(line.find(formatted("moment max %.3g N m, at bottom ", moment)), std::string::npos) << line;
+    EXPECT_NE(line.find(formatted("N m; lateral force max %.3g N, ", lateral)), std::string::npos) << line;
+    EXPECT_NE(line.find(formatted("at bottom %.3g N; ", lateral)), std::string::npos) << line;
+    EXPECT_NE(line.find(formatted("force/moment at bottom %.3g 1/m", lateral / moment)), std::string::npos)
+        << line;
   }
   EXPECT_EQ(lines[0].find("means of"), std::string::npos) << lines[0];
   EXPECT_NE(lines[1].find(formatted("means of 2: moment max %.3g N m", 60.0 + 10.0 * (first_turn + 0.5))),
             std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find(formatted("lateral force at bottom %.3g N", 200.0 + 100.0 * (first_turn + 0.5))),
+            std::string::npos) << lines[1];
   EXPECT_NE(lines[2].find(formatted("means of 3: moment max %.3g N m", 60.0 + 10.0 * (first_turn + 1))),
+            std::string::npos) << lines[2];
+  EXPECT_NE(lines[2].find(formatted("lateral force at bottom %.3g N", 200.0 + 100.0 * (first_turn + 1))),
             std::string::npos) << lines[2];
 
   // A run continued in a new process: its report shows the revolutions done before at once.
@@ -87,4 +107,33 @@ TEST(RevolutionReport, NothingForAHistoryThatCannotBeSummarized) {
   report.update(out, load_history(3.0, 1e-4, 0.0, growing_peak, 100.0, -100.0));
   EXPECT_TRUE(out.str().empty());
   EXPECT_EQ(report.revolutions_reported(), 0u);
+}
+
+TEST(RevolutionReport, WithSmoothingARevolutionWaitsForHalfAWindowPastItsEnd) {
+  const auto h = load_history(2.0 + 2.4 / 3.0, 1e-4, 0.0, growing_peak, 100.0, -100.0);
+  LoadMetricSettings s;
+  s.working_area_m2 = 1.0;
+  s.axial_width_m = 1.0;
+  s.smoothing_window_s = 0.02;
+  const PlowshareLoadSummary full = summarize_plowshare_loads(h, s);
+  ASSERT_GE(full.revolutions.size(), 1u);
+  const double end = full.revolutions[0].end_time_s;
+  RevolutionReport report("v2", s);
+  std::ostringstream out;
+  std::vector<LoadSample> so_far;
+  for (const LoadSample& sample : h) {
+    so_far.push_back(sample);
+    if (sample.time_s > end + 0.012) break;
+    const std::size_t before = report.revolutions_reported();
+    if (so_far.size() % 20 == 0) report.update(out, so_far);
+    if (report.revolutions_reported() > before) {
+      EXPECT_GE(sample.time_s, end + 0.01) << "shown before its last samples were final";
+    }
+  }
+  EXPECT_EQ(report.revolutions_reported(), 1u);
+  // Shown then, its line is that of the summary of the whole history.
+  RevolutionReport whole("v2", s);
+  std::ostringstream all;
+  whole.update(all, h);
+  EXPECT_EQ(lines_of(all.str()).at(0), lines_of(out.str()).at(0));
 }

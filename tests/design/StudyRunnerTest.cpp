@@ -126,9 +126,11 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
     }
     EXPECT_GE(d["pareto_rank"].get<int>(), 1);
   }
-  // Each revolution is shown as it completes, with the figures the run's summary gets.
+  // The revolution is shown once on the progress output (here at the run's last progress
+  // call: the run is shorter than the 10 s between progress lines), with the summary's figures.
   for (const auto& d : j["designs"]) {
     const std::string line_start = "    " + d["name"].get<std::string>() + ": revolution 1 of 1 (t ";
+    EXPECT_EQ(count_of(out.str(), line_start), 1u) << out.str();
     const auto at = out.str().find(line_start);
     ASSERT_NE(at, std::string::npos) << out.str();
     const std::string line = out.str().substr(at, out.str().find('\n', at) - at);
