@@ -1,16 +1,11 @@
 #include "design/RevolutionReport.h"
 
-#include <cstdio>
 #include <stdexcept>
+
+#include "design/ShortNumber.h"
 
 namespace plowshare::design {
 namespace {
-
-std::string number(double v, const char* format = "%.3g") {
-  char b[32];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
 
 double mean_of_first(const std::vector<RevolutionMetrics>& revolutions, std::size_t n,
                      double RevolutionMetrics::*metric) {
@@ -37,17 +32,17 @@ void RevolutionReport::update(std::ostream& out, const std::vector<LoadSample>& 
     if (history.back().time_s < r.end_time_s + 0.5 * settings_.smoothing_window_s) break;
     out << "    " << design_ << ": revolution " << r.index + 1;
     if (settings_.max_revolutions > 0) out << " of " << settings_.max_revolutions;
-    out << " (t " << number(r.start_time_s, "%.3f") << "-" << number(r.end_time_s, "%.3f")
-        << " s): moment max " << number(r.moment_max_nm) << " N m, at bottom "
-        << number(r.moment_at_bottom_nm) << " N m; lateral force max " << number(r.lateral_force_max_n)
-        << " N, at bottom " << number(r.lateral_force_at_bottom_n) << " N; force/moment at bottom "
-        << number(r.force_per_moment_at_bottom_1_m) << " 1/m";
+    out << " (t " << short_number(r.start_time_s, "%.3f") << "-" << short_number(r.end_time_s, "%.3f")
+        << " s): moment max " << short_number(r.moment_max_nm) << " N m, at bottom "
+        << short_number(r.moment_at_bottom_nm) << " N m; lateral force max " << short_number(r.lateral_force_max_n)
+        << " N, at bottom " << short_number(r.lateral_force_at_bottom_n) << " N; force/moment at bottom "
+        << short_number(r.force_per_moment_at_bottom_1_m) << " 1/m";
     const std::size_t n = reported_ + 1;
     if (n > 1) {
       out << "; means of " << n << ": moment max "
-          << number(mean_of_first(so_far.revolutions, n, &RevolutionMetrics::moment_max_nm))
+          << short_number(mean_of_first(so_far.revolutions, n, &RevolutionMetrics::moment_max_nm))
           << " N m, lateral force at bottom "
-          << number(mean_of_first(so_far.revolutions, n, &RevolutionMetrics::lateral_force_at_bottom_n))
+          << short_number(mean_of_first(so_far.revolutions, n, &RevolutionMetrics::lateral_force_at_bottom_n))
           << " N";
     }
     out << '\n' << std::flush;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "design/AtomicFile.h"
@@ -12,6 +11,7 @@
 #include "design/PlowshareCellRun.h"
 #include "design/RankingTable.h"
 #include "design/RevolutionReport.h"
+#include "design/ShortNumber.h"
 #include "design/StudyFile.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
@@ -76,12 +76,6 @@ json summary_json(const DesignResult& r) {
   if (r.axial_displacement_per_pass_m) j["axial_displacement_per_pass_m"] = *r.axial_displacement_per_pass_m;
   if (r.axial_dispersion_m2_s) j["axial_dispersion_m2_s"] = *r.axial_dispersion_m2_s;
   return j;
-}
-
-std::string short_number(double v, const char* format = "%.3g") {
-  char b[32];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
 }
 
 // A run's files in runs/ (beside its record <name>.json); in flight also <name>.checkpoint.

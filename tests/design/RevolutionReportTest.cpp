@@ -1,10 +1,9 @@
-// The revolutions a run reports while it goes: each once, as soon as it is complete, with the
+// The revolutions a run reports while it goes: each once, once it is complete, with the
 // values of the metric definitions and the means so far.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -14,6 +13,8 @@
 
 using namespace plowshare::design;
 using plowshare::test::load_history;
+using plowshare::test::turn_of;
+using plowshare::test::unit_blade_settings;
 
 namespace {
 double growing_peak(int turn) { return 60.0 + 10.0 * turn; }
@@ -30,11 +31,6 @@ std::string formatted(const char* format, double v) {
   std::snprintf(b, sizeof b, format, v);
   return b;
 }
-
-// The turn of LoadSample s, as load_history counts it.
-int turn_of(const LoadSample& s) {
-  return int(std::floor((s.rod_angle_rad - 1.5 * std::numbers::pi) / (2.0 * std::numbers::pi)));
-}
 }  // namespace
 
 TEST(RevolutionReport, EachRevolutionOnceAsItCompletesWithTheMeansSoFar) {
@@ -43,12 +39,10 @@ TEST(RevolutionReport, EachRevolutionOnceAsItCompletesWithTheMeansSoFar) {
   // force at the bottom is 200 + 100 n N.
   auto h = load_history(2.0 + 4.8 / 3.0, 1e-4, 0.0, growing_peak, 100.0, -100.0);
   for (auto& s : h) {
-    s.left_wing_axial_force_n *= 1.0 + 0.5 * turn_of(s);
-    s.right_wing_axial_force_n *= 1.0 + 0.5 * turn_of(s);
+    s.left_wing_axial_force_n *= 1.0 + 0.5 * turn_of(s.rod_angle_rad);
+    s.right_wing_axial_force_n *= 1.0 + 0.5 * turn_of(s.rod_angle_rad);
   }
-  LoadMetricSettings s;
-  s.working_area_m2 = 1.0;
-  s.axial_width_m = 1.0;
+  LoadMetricSettings s = unit_blade_settings();
   s.max_revolutions = 3;
   const PlowshareLoadSummary full = summarize_plowshare_loads(h, s);
   ASSERT_EQ(full.revolutions.size(), 3u);
@@ -111,9 +105,7 @@ TEST(RevolutionReport, NothingForAHistoryThatCannotBeSummarized) {
 
 TEST(RevolutionReport, WithSmoothingARevolutionWaitsForHalfAWindowPastItsEnd) {
   const auto h = load_history(2.0 + 2.4 / 3.0, 1e-4, 0.0, growing_peak, 100.0, -100.0);
-  LoadMetricSettings s;
-  s.working_area_m2 = 1.0;
-  s.axial_width_m = 1.0;
+  LoadMetricSettings s = unit_blade_settings();
   s.smoothing_window_s = 0.02;
   const PlowshareLoadSummary full = summarize_plowshare_loads(h, s);
   ASSERT_GE(full.revolutions.size(), 1u);

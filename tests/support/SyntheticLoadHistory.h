@@ -15,6 +15,21 @@ inline double rod_angle(double t) {
   return t < ramp ? 0.5 * alpha * t * t : 0.5 * alpha * ramp * ramp + alpha * ramp * (t - ramp);
 }
 
+// Revolution n after the ramp spans [n, n + 1) in this count, from a rod-up instant (angle
+// 3 pi / 2) to the next.
+inline int turn_of(double rod_angle_rad) {
+  constexpr double kPi = std::numbers::pi;
+  return static_cast<int>(std::floor((rod_angle_rad - 1.5 * kPi) / (2.0 * kPi)));
+}
+
+// Area and width of 1: the per-area and per-width metrics equal the moment.
+inline design::LoadMetricSettings unit_blade_settings() {
+  design::LoadMetricSettings s;
+  s.working_area_m2 = 1.0;
+  s.axial_width_m = 1.0;
+  return s;
+}
+
 // A bump centred on the bottom position (rod down, angle pi/2 + 2 pi n) with a given height
 // for revolution n (counted from the first rod-up instant after the ramp).
 inline std::vector<design::LoadSample> load_history(double duration_s, double dt, double moment_base,
@@ -25,7 +40,7 @@ inline std::vector<design::LoadSample> load_history(double duration_s, double dt
   for (double t = 0.0; t <= duration_s; t += dt) {
     const double a = rod_angle(t);
     const double from_bottom = std::remainder(a - 0.5 * kPi, 2.0 * kPi);
-    const int turn = static_cast<int>(std::floor((a - 1.5 * kPi) / (2.0 * kPi)));
+    const int turn = turn_of(a);
     const double bump = std::exp(-from_bottom * from_bottom / (0.3 * 0.3));
     const double peak = peak_of_turn(turn);
     h.push_back({t, a, moment_base + peak * bump, 10.0 * bump, left * bump, right * bump});
