@@ -6,11 +6,16 @@
 #include <fstream>
 #include <type_traits>
 
+#include "dem/SetupDigest.h"
+
 namespace plowshare::dem {
 namespace {
 
 // Version 2: clump members' body index, mesh motion states and mesh loads, clump bodies.
-constexpr char kMagic[16] = "PLOWSHARE-DEM-2";
+// Version 3: the set-up's digests (SetupDigest) after the fingerprint; a version 2 file is
+// still read, with the fingerprint's checks alone.
+constexpr char kMagic[16] = "PLOWSHARE-DEM-3";
+constexpr char kMagicVersion2[16] = "PLOWSHARE-DEM-2";
 
 struct Fingerprint {
   std::uint64_t materials = 0;
@@ -55,6 +60,11 @@ void put(std::ofstream& out, const std::vector<T>& v) {
   out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n * sizeof(T)));
 }
 
+void put_digest(std::ofstream& out, const SetupDigest& d) {
+  for (std::uint64_t v : {d.materials, d.models, d.walls, d.meshes, d.clump_templates, d.stepping})
+    out.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
 void put(std::ofstream& out, const std::string& bytes) {
   const std::uint64_t n = bytes.size();
   out.write(reinterpret_cast<const char*>(&n), sizeof n);
@@ -84,6 +94,12 @@ bool get(CheckpointFile& in, std::vector<T>& v) {
   return bool(in.read(reinterpret_cast<char*>(v.data()), std::streamsize(n * sizeof(T))));
 }
 
+bool get_digest(CheckpointFile& in, SetupDigest& d) {
+  for (std::uint64_t* v : {&d.materials, &d.models, &d.walls, &d.meshes, &d.clump_templates, &d.stepping})
+    if (!in.read(reinterpret_cast<char*>(v), sizeof *v)) return false;
+  return true;
+}
+
 bool get(CheckpointFile& in, std::string& bytes) {
   std::uint64_t n = 0;
   if (!in.read_length(n, 1)) return false;
@@ -103,6 +119,8 @@ ErrorText write_checkpoint(Simulation& sim, const std::string& path,
     out.write(kMagic, sizeof kMagic);
     const Fingerprint f = fingerprint(sim);
     out.write(reinterpret_cast<const char*>(&f), sizeof f);
+    const SetupDigest digest = setup_digest(sim.settings(), sim.time_step_s());
+    put_digest(out, digest);
     const std::uint64_t step = sim.step_count();
     out.write(reinterpret_cast<const char*>(&step), sizeof step);
     const ParticleStore& p = sim.particles();
@@ -165,7 +183,8 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
   if (!in) return "cannot open checkpoint '" + path + "'";
   char magic[sizeof kMagic] = {};
   in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+  const bool version2 = in && std::memcmp(magic, kMagicVersion2, sizeof kMagic) == 0;
+  if (!in || (!version2 && std::memcmp(magic, kMagic, sizeof kMagic) != 0))
     return "'" + path + "' is not a plowshare DEM checkpoint";
   Fingerprint f;
   in.read(reinterpret_cast<char*>(&f), sizeof f);
@@ -174,6 +193,19 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
       f.start_time_s != g.start_time_s || f.clump_templates != g.clump_templates)
     return "checkpoint '" + path +
            "' was written by a different set-up (materials, walls, clump templates or time step differ)";
+  if (!version2) {
+    SetupDigest written;
+    if (!get_digest(in, written)) return "checkpoint '" + path + "' is truncated";
+    const std::vector<std::string> changed =
+        written.differences(setup_digest(sim.settings(), sim.time_step_s()));
+    if (!changed.empty()) {
+      std::string parts;
+      for (std::size_t k = 0; k < changed.size(); ++k)
+        parts += (k == 0 ? "" : k + 1 == changed.size() ? " and " : ", ") + changed[k];
+      return "checkpoint '" + path + "' was written by a different set-up: " + parts +
+             " differ from this run's; continue it with the scenario that wrote it, or start anew";
+    }
+  }
   std::uint64_t step = 0;
   in.read(reinterpret_cast<char*>(&step), sizeof step);
   ParticleStore p;

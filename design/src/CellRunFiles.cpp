@@ -8,6 +8,7 @@
 
 #include "design/AtomicFile.h"
 #include "dem/Hdf5Tables.h"
+#include "dem/SetupDigest.h"
 
 namespace plowshare::design {
 namespace {
@@ -77,6 +78,12 @@ std::string cell_input_hash(const geometry::TriangleMesh& blade, const Plowshare
   }
   const double run[4] = {sc.max_impact_speed_m_s, sc.time_step_s, sc.gravity_m_s2.z, sc.skin_m};
   f.bytes(run, sizeof run);
+  // Every part of the engine's set-up that a checkpoint is checked against, the contact models
+  // and pair coefficients among them: a change the lines above do not see still makes a new run.
+  const dem::SetupDigest setup = dem::setup_digest(sc, sc.time_step_s);
+  for (std::uint64_t d : {setup.materials, setup.models, setup.walls, setup.meshes, setup.clump_templates,
+                          setup.stepping})
+    f.bytes(&d, sizeof d);
   const int revolutions = in.fidelity.revolutions_averaged;
   f.bytes(&revolutions, sizeof revolutions);
   for (const auto& v : blade.vertices) {

@@ -208,5 +208,42 @@ TEST(DemScenario, RunnerWritesTheOutputFile) {
   std::filesystem::remove_all(dir);
 }
 
+
+// A restart from a checkpoint whose scenario has since been edited would go on with other
+// physics from the old state: it is refused, naming the key and what differs.
+TEST(DemScenario, ARestartFromAnEditedScenarioIsRefusedWithWhatDiffers) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_scenario_restart";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto with = [](std::string s, const std::string& from, const std::string& to) {
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return s.replace(at, from.size(), to);
+  };
+  const std::string first = variant("sample_every_s = 0.001", "sample_every_s = 0.001\ncheckpoint_every_s = 0.004");
+  std::ofstream(dir / "drop.toml") << first;
+  std::ostringstream log;
+  ASSERT_EQ(run_dem_scenario_file((dir / "drop.toml").string(), dir.string(), log), 0) << log.str();
+  const auto checkpoint = dir / "drop.checkpoint";
+  ASSERT_TRUE(std::filesystem::exists(checkpoint));
+  const std::string again =
+      with(first, "energy_ledger = true", "energy_ledger = true\nrestart_from = \"" + checkpoint.string() + "\"");
+
+  std::ofstream(dir / "edited.toml")
+      << with(with(again, "friction = 0.77", "friction = 0.7"), "rolling = \"epsd\"", "rolling = \"cdt\"");
+  std::ostringstream refused;
+  EXPECT_EQ(run_dem_scenario_file((dir / "edited.toml").string(), dir.string(), refused), 1);
+  EXPECT_NE(refused.str().find("edited.toml: output.restart_from: checkpoint '" + checkpoint.string()), std::string::npos)
+      << refused.str();
+  EXPECT_NE(refused.str().find("the materials or pair coefficients and the contact models differ"), std::string::npos)
+      << refused.str();
+
+  std::ofstream(dir / "same.toml") << again;
+  std::ostringstream taken;
+  EXPECT_EQ(run_dem_scenario_file((dir / "same.toml").string(), dir.string(), taken), 0) << taken.str();
+  EXPECT_NE(taken.str().find("restarted from"), std::string::npos) << taken.str();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace plowshare::design

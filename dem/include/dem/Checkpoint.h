@@ -10,8 +10,10 @@ namespace plowshare::dem {
 
 // Binary checkpoint of the complete dynamic state: every particle field (forces included, as
 // velocity Verlet needs them for its first half kick), wall-contact history, pair history keyed
-// by particle ids, and the step count. The static set-up (materials, walls, models, time step)
-// comes from the same scenario on restart; a fingerprint of it is checked.
+// by particle ids, and the step count. The static set-up (materials, models, walls, meshes, clump
+// templates, time step, gravity) comes from the same scenario on restart; its digests
+// (SetupDigest.h) are written with the state, and a set-up that differs is refused with the
+// parts named.
 //
 // Writing re-sorts and rebuilds the neighbour list first (Simulation::rebuild_now) and reading
 // rebuilds, so a restarted run continues bitwise identically to the run that wrote the file.

@@ -21,8 +21,9 @@ inline constexpr int kCellRunRevision = 2;
 
 // 16 hex digits (FNV-1a, 64 bit) over the mesh (vertices, triangles, labels), the material,
 // the cell, the fidelity (revolutions averaged included: the force map covers them), the
-// scenario as built (initial grains, materials, walls) and the software version and
-// kCellRunRevision. Threads are left out: they change the summation order, not the physics.
+// scenario as built (initial grains, materials, walls, and the engine's set-up digests of
+// dem/SetupDigest.h: models, pair coefficients, meshes and their motion) and the software
+// version and kCellRunRevision. Threads are left out: they change the summation order, not the physics.
 std::string cell_input_hash(const geometry::TriangleMesh& blade, const PlowshareCellInput& input,
                             const PlowshareCell& cell);
 
