@@ -228,6 +228,15 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
         "and load the blade and the moment where a powder that passes through the gap would not "
         "(finer grains, fidelity.particle_radius_m, or a wider gap avoid it)");
   }
+  out.blade_to_end_plate_gap_m = 0.5 * (cell.drum_length_m - (y_hi - y_lo));
+  if (out.grain_extent_m > out.blade_to_end_plate_gap_m * (1.0 + kGapTolerance)) {
+    out.warnings.push_back(
+        "a grain is " + millimetres(out.grain_extent_m) + " across, more than the " +
+        millimetres(out.blade_to_end_plate_gap_m) +
+        " axial gap between each end of the blade and the drum's end plate: grains may wedge there "
+        "and load the blade and the moment where a powder that passes through the gap would not "
+        "(finer grains, fidelity.particle_radius_m, or a longer drum, cell.drum_length_m, avoid it)");
+  }
   s.meshes.push_back(std::move(wall));
   out.plowshare_mesh = 0;
   out.particle_volume_m3 = double(wanted) * grain_volume;

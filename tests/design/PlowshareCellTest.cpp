@@ -129,6 +129,29 @@ TEST(PlowshareCell, WarnsWhenAGrainCannotPassBetweenTheBladeAndTheWall) {
   EXPECT_NE(clumped.warnings[0].find("16 mm across"), std::string::npos) << clumped.warnings[0];
   corn.fidelity.particle_radius_m = 0.004;
   EXPECT_TRUE(build_plowshare_cell(original_blade(), corn).warnings.empty());
+
+  // The end plates: the blade sits in the drum's middle, so each end has half the length left
+  // over. The preset's 253.4 mm in a 400 mm drum leave 73.3 mm; in a drum 16 mm longer than the
+  // blade, 8 mm: 10 mm spheres are named, 8 mm ones pass.
+  const geometry::TriangleMesh blade = original_blade();
+  double y_lo = INFINITY, y_hi = -INFINITY;
+  for (const auto& v : blade.vertices) {
+    y_lo = std::min(y_lo, v.y);
+    y_hi = std::max(y_hi, v.y);
+  }
+  EXPECT_NEAR(y_hi - y_lo, 0.25338, 1e-4);  // README: the preset's axial width
+  const PlowshareCell roomy = build_plowshare_cell(blade, coarse_input(0.005));
+  EXPECT_NEAR(roomy.blade_to_end_plate_gap_m, 0.5 * (0.4 - (y_hi - y_lo)), 1e-12);
+  PlowshareCellInput tight = coarse_input(0.005);
+  tight.cell.drum_length_m = (y_hi - y_lo) + 0.016;
+  const PlowshareCell short_drum = build_plowshare_cell(blade, tight);
+  EXPECT_NEAR(short_drum.blade_to_end_plate_gap_m, 0.008, 1e-12);
+  ASSERT_EQ(short_drum.warnings.size(), 1u);
+  EXPECT_NE(short_drum.warnings[0].find("10 mm across, more than the 8 mm axial gap"), std::string::npos)
+      << short_drum.warnings[0];
+  EXPECT_NE(short_drum.warnings[0].find("cell.drum_length_m"), std::string::npos) << short_drum.warnings[0];
+  tight.fidelity.particle_radius_m = 0.004;
+  EXPECT_TRUE(build_plowshare_cell(blade, tight).warnings.empty());
 }
 
 TEST(PlowshareCell, NeighbourSkinIsGivenInSphereRadii) {

@@ -47,12 +47,14 @@ struct PlowshareCell {
   double particle_volume_m3 = 0.0;
   std::size_t lattice_sites = 0;  // free sites the fill was taken from
   std::size_t grains = 0;         // spheres, or clumps for a clumped material
-  // The narrowest radial gap between the blade and the drum wall, and the largest extent of a
-  // grain (a sphere's diameter, a clump's bounding diameter).
+  // The narrowest radial gap between the blade and the drum wall, the axial gap between the
+  // blade's ends and each end plate (the blade sits in the drum's middle), and the largest
+  // extent of a grain (a sphere's diameter, a clump's bounding diameter).
   double blade_to_drum_gap_m = 0.0;
+  double blade_to_end_plate_gap_m = 0.0;
   double grain_extent_m = 0.0;
   // What the user should know before the run: the cell is valid but may not measure what a
-  // finer powder would (a grain that cannot pass between the blade and the wall).
+  // finer powder would (a grain that cannot pass between the blade and the wall or an end plate).
   std::vector<std::string> warnings;
 };
 
