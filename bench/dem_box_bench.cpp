@@ -9,7 +9,7 @@
 // rolling names the rolling-resistance model of the timed steps and of the settling:
 // constant_torque (the paper's engine, our default) or cdt (the LIGGGHTS deck's
 // `rolling_friction cdt`: the same physics as the peer run); "-" skips an optional file.
-// law_precision is the sphere-pair law's arithmetic, double or mixed (ContactModelSettings.h),
+// law_precision is the sphere-pair law's arithmetic, double, mixed or float (ContactModelSettings.h),
 // for the timed steps, and for the settling when the bed is not read from its checkpoint.
 //
 // With bed_checkpoint the settled bed is read from that file when it exists (and written to it
@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
   const std::string rolling = argc > 8 ? argv[8] : "constant_torque";
   const std::string peer_data = optional_path(9);
   const std::string precision = argc > 10 ? argv[10] : "double";
-  if (precision != "double" && precision != "mixed") {
-    std::fprintf(stderr, "law_precision: '%s' is not double or mixed\n", precision.c_str());
+  if (precision != "double" && precision != "mixed" && precision != "float") {
+    std::fprintf(stderr, "law_precision: '%s' is not double, mixed or float\n", precision.c_str());
     return 1;
   }
   if (rolling != "constant_torque" && rolling != "cdt") {
@@ -125,7 +125,9 @@ int main(int argc, char** argv) {
     s.particles = fill.value();
   }
   s.models.rolling = rolling == "cdt" ? RollingModel::cdt : RollingModel::constant_torque;
-  s.models.precision = precision == "mixed" ? LawPrecision::mixed : LawPrecision::double_precision;
+  s.models.precision = precision == "mixed"   ? LawPrecision::mixed
+                       : precision == "float" ? LawPrecision::single
+                                              : LawPrecision::double_precision;
   s.time_step_s = 5e-5;
   s.skin_m = skin_m;
   s.threads = omp_get_max_threads();

@@ -7,7 +7,7 @@
 # and one-thread runs on the same core (PEER_CORE, see peer_liggghts.sh).
 #   bash scripts/setup.sh --peer && bash scripts/build.sh
 #   bash scripts/run_peer_box.sh [N=20000] [timed_steps=1000] [rounds=3] [skins_m="0.0005 0.002"] [WORK_DIR] [our_skins_m="0.0005 0.001"] [law_precisions="double"]
-# law_precisions lists our batch law's precisions to time (double, mixed: ContactModelSettings.h).
+# law_precisions lists our batch law's precisions to time (double, mixed, float: ContactModelSettings.h).
 # Prints one line per round, engine, skin and thread/rank count: particle-steps per second
 # (LIGGGHTS' contact histories start empty on that bed and build up in its 200 warm-up steps).
 set -euo pipefail

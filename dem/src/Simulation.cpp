@@ -191,11 +191,12 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
       << " s): contacts may be unresolved";
     sim.warnings_.push_back(w.str());
   }
-  if (settings.models.precision == LawPrecision::mixed &&
+  if (settings.models.precision != LawPrecision::double_precision &&
       !TouchingPairs::batch_kernel_covers(settings.models, settings.energy_ledger))
     sim.warnings_.push_back(
-        "law_precision mixed has no effect with these models or the energy ledger: the sphere pairs "
-        "take the double-precision scalar law");
+        std::string("law_precision ") + (settings.models.precision == LawPrecision::mixed ? "mixed" : "float") +
+        " has no effect with these models or the energy ledger: the sphere pairs take the "
+        "double-precision scalar law");
   sim.max_radius_m_ = r_max;
   sim.skin_m_ = settings.skin_m > 0.0 ? settings.skin_m : 0.5 * r_max;
   if (!(sim.skin_m_ > 0.0)) return R::failure("skin must be > 0 (set skin_m)");

@@ -26,6 +26,7 @@
 #include "dem/ContactKernel.h"
 #include "dem/HertzNormal.h"
 #include "MixedPrecisionBatchLaw.h"
+#include "SinglePrecisionBatchLaw.h"
 #include "dem/RestitutionDashpot.h"
 
 namespace plowshare::dem {
@@ -382,6 +383,7 @@ void TouchingPairs::reserve(std::size_t pairs) {
     absorbed_.resize(capacity_);
     pair_coefficients_.resize(capacity_ + kPack);
     packs_.resize((capacity_ / kPack + 1) * kPackDoubles);
+    float_packs_.resize((capacity_ / kPack + 1) * single_precision::kPackFloats);
   }
 }
 
@@ -580,6 +582,136 @@ void TouchingPairs::evaluate_scalar(const ParticleStore& p, const MaterialTable&
   }
 }
 
+namespace {
+namespace sp = single_precision;
+inline float& float_lane(float* packs, std::size_t c, std::size_t field) {
+  return packs[(c / kPack) * sp::kPackFloats + field * kPack + c % kPack];
+}
+inline void store_float(float* packs, std::size_t c, std::size_t field, const Vec3& v) {
+  float_lane(packs, c, field) = float(v.x);
+  float_lane(packs, c, field + 1) = float(v.y);
+  float_lane(packs, c, field + 2) = float(v.z);
+}
+#ifdef PLOWSHARE_PACK_QUARTETS
+// Four doubles rounded to floats into lanes [l, l + 4) of a float pack's field.
+inline void store_floats(float* pack, std::size_t field, std::size_t l, __m256d v) {
+  _mm_storeu_ps(pack + field * kPack + l, _mm256_cvtpd_ps(v));
+}
+#endif
+}  // namespace
+
+// The single-precision law's inputs: what needs double to be right (the normal and overlap from
+// the positions, the differences of velocities and spins) is found in double and then rounded.
+void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistoryStore& history,
+                                     UniformSpheres uniform) {
+  float* __restrict fpacks = float_packs_.data();
+  double* __restrict packs = packs_.data();
+  const Vec3* __restrict position = p.position.data();
+  const Vec3* __restrict velocity = p.velocity.data();
+  const Vec3* __restrict omega = p.omega.data();
+  const double* __restrict radius = p.radius.data();
+  const PairHistory* __restrict state = history.states().data();
+  const std::uint32_t* __restrict first = first_.data();
+  const std::uint32_t* __restrict second = second_.data();
+  const std::uint32_t* __restrict list_index = list_index_.data();
+  const std::size_t count = count_;
+  std::size_t c_begin = 0;
+#ifdef PLOWSHARE_PACK_QUARTETS
+  const __m256d one = _mm256_set1_pd(1.0);
+  for (; c_begin + 4 <= count; c_begin += 4) {
+    float* fpack = fpacks + (c_begin / kPack) * sp::kPackFloats;
+    const std::size_t l = c_begin % kPack;
+    const std::uint32_t* pi = first + c_begin;
+    const std::uint32_t* pj = second + c_begin;
+    const Quartet xi = vector_quartet(position, pi);
+    const Quartet xj = vector_quartet(position, pj);
+    const __m256d dx = _mm256_sub_pd(xj.x, xi.x), dy = _mm256_sub_pd(xj.y, xi.y), dz = _mm256_sub_pd(xj.z, xi.z);
+    const __m256d dist = _mm256_sqrt_pd(_mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)), _mm256_mul_pd(dz, dz)));
+    const __m256d inverse = _mm256_div_pd(one, dist);
+    const __m256d rsum =
+        uniform.alike ? _mm256_set1_pd(uniform.radius_m + uniform.radius_m)
+                      : _mm256_setr_pd(radius[pi[0]] + radius[pj[0]], radius[pi[1]] + radius[pj[1]],
+                                       radius[pi[2]] + radius[pj[2]], radius[pi[3]] + radius[pj[3]]);
+    store_floats(fpack, sp::kNx, l, _mm256_mul_pd(dx, inverse));
+    store_floats(fpack, sp::kNy, l, _mm256_mul_pd(dy, inverse));
+    store_floats(fpack, sp::kNz, l, _mm256_mul_pd(dz, inverse));
+    store_floats(fpack, sp::kOverlap, l, _mm256_sub_pd(rsum, dist));
+    const Quartet vi = vector_quartet(velocity, pi);
+    const Quartet vj = vector_quartet(velocity, pj);
+    store_floats(fpack, sp::kVx, l, _mm256_sub_pd(vi.x, vj.x));
+    store_floats(fpack, sp::kVy, l, _mm256_sub_pd(vi.y, vj.y));
+    store_floats(fpack, sp::kVz, l, _mm256_sub_pd(vi.z, vj.z));
+    const Quartet wi = vector_quartet(omega, pi);
+    const Quartet wj = vector_quartet(omega, pj);
+    store_floats(fpack, sp::kWix, l, wi.x);
+    store_floats(fpack, sp::kWiy, l, wi.y);
+    store_floats(fpack, sp::kWiz, l, wi.z);
+    store_floats(fpack, sp::kWjx, l, wj.x);
+    store_floats(fpack, sp::kWjy, l, wj.y);
+    store_floats(fpack, sp::kWjz, l, wj.z);
+    store_floats(fpack, sp::kWrx, l, _mm256_sub_pd(wi.x, wj.x));
+    store_floats(fpack, sp::kWry, l, _mm256_sub_pd(wi.y, wj.y));
+    store_floats(fpack, sp::kWrz, l, _mm256_sub_pd(wi.z, wj.z));
+    const std::uint32_t* k = list_index + c_begin;
+    const Quartet h = row_quartet(&state[k[0]].tangential_m.x, &state[k[1]].tangential_m.x,
+                                  &state[k[2]].tangential_m.x, &state[k[3]].tangential_m.x);
+    store_floats(fpack, sp::kTx, l, h.x);
+    store_floats(fpack, sp::kTy, l, h.y);
+    store_floats(fpack, sp::kTz, l, h.z);
+    store_floats(fpack, sp::kAge, l, h.w);
+    _mm256_storeu_pd(packs + (c_begin / kPack) * kPackDoubles + kAge * kPack + l, h.w);
+  }
+#endif
+  for (std::size_t c = c_begin; c < count; ++c) {
+    const std::uint32_t i = first[c];
+    const std::uint32_t j = second[c];
+    const Vec3 d = position[j] - position[i];
+    const double dist = std::sqrt(norm2(d));
+    const double rsum = uniform.alike ? uniform.radius_m + uniform.radius_m : radius[i] + radius[j];
+    store_float(fpacks, c, sp::kNx, d * (1.0 / dist));
+    float_lane(fpacks, c, sp::kOverlap) = float(rsum - dist);
+    store_float(fpacks, c, sp::kVx, velocity[i] - velocity[j]);
+    store_float(fpacks, c, sp::kWix, omega[i]);
+    store_float(fpacks, c, sp::kWjx, omega[j]);
+    store_float(fpacks, c, sp::kWrx, omega[i] - omega[j]);
+    const PairHistory& s = state[list_index[c]];
+    store_float(fpacks, c, sp::kTx, s.tangential_m);
+    float_lane(fpacks, c, sp::kAge) = float(s.age_s);
+    lane(packs, c, kAge) = s.age_s;
+  }
+  if (!uniform.alike)
+    for (std::size_t c = 0; c < count; ++c) {
+      float_lane(fpacks, c, sp::kRi) = float(radius[first[c]]);
+      float_lane(fpacks, c, sp::kRj) = float(radius[second[c]]);
+      float_lane(fpacks, c, sp::kMi) = float(p.mass[first[c]]);
+      float_lane(fpacks, c, sp::kMj) = float(p.mass[second[c]]);
+    }
+  // The last pack is filled up with copies of the last contact; their results are dropped.
+  const std::size_t pack_count = (count + kPack - 1) / kPack;
+  for (std::size_t c = count; c < pack_count * kPack; ++c) {
+    for (std::size_t f = 0; f < sp::kLaneCount; ++f) float_lane(fpacks, c, f) = float_lane(fpacks, count - 1, f);
+    lane(packs, c, kAge) = lane(packs, count - 1, kAge);
+  }
+}
+
+namespace {
+using SingleLaw = void (*)(const float*, double*, std::size_t, const std::uint32_t*, const PairCoefficients*,
+                           bool, double, UniformSpheres);
+template <RollingModel kRolling>
+SingleLaw single_law_for(bool damped, bool one_set, bool uniform) {
+  if (uniform)
+    return one_set ? (damped ? &sp::batch_contact_law<kRolling, true, true, true>
+                             : &sp::batch_contact_law<kRolling, false, true, true>)
+                   : (damped ? &sp::batch_contact_law<kRolling, true, false, true>
+                             : &sp::batch_contact_law<kRolling, false, false, true>);
+  return one_set ? (damped ? &sp::batch_contact_law<kRolling, true, true, false>
+                           : &sp::batch_contact_law<kRolling, false, true, false>)
+                 : (damped ? &sp::batch_contact_law<kRolling, true, false, false>
+                           : &sp::batch_contact_law<kRolling, false, false, false>);
+}
+}  // namespace
+
 void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
                                    const ContactModelSettings& models, ContactHistoryStore& history,
                                    double dt_s, UniformSpheres uniform) {
@@ -597,8 +729,10 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const std::uint32_t* __restrict list_index = list_index_.data();
   std::uint32_t* __restrict pair_coefficients = pair_coefficients_.data();
   const std::size_t count = count_;
+  const bool single = models.precision == LawPrecision::single;
+  if (single) fill_float_packs(p, history, uniform);
   // The vectors of each contact: whole packs by columns, the rest lane by lane.
-  std::size_t c_begin = 0;
+  std::size_t c_begin = single ? count : 0;
 #ifdef PLOWSHARE_PACK_TRANSPOSE
   for (; c_begin + kPack <= count; c_begin += kPack) {
     double* pack = packs + (c_begin / kPack) * kPackDoubles;
@@ -648,7 +782,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
     _mm256_storeu_pd(pack + kAge * kPack + l, h.w);
   }
 #endif
-  for (std::size_t c = c_begin; c < count; ++c) {
+  for (std::size_t c = single ? count : c_begin; c < count; ++c) {
     const std::uint32_t i = first[c];
     const std::uint32_t j = second[c];
     double* pack = packs + (c / kPack) * kPackDoubles;
@@ -665,7 +799,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   // The scalars of each contact: radius and mass unless all spheres are alike, and the row of
   // coefficients unless all are of one material (then every pair has that material's row, and
   // the loop over the contacts' materials, 2 % of the box bench on Zen 1, is not needed).
-  if (!uniform.alike)
+  if (!uniform.alike && !single)
     for (std::size_t c = 0; c < count; ++c) {
       double* pack = packs + (c / kPack) * kPackDoubles;
       const std::size_t l = c % kPack;
@@ -686,8 +820,9 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   // The last pack is filled up with copies of the last contact; their results are dropped.
   const std::size_t pack_count = (count_ + kPack - 1) / kPack;
   for (std::size_t c = count_; c < pack_count * kPack; ++c) {
-    for (std::size_t f = 0; f < TouchingPairs::kLaneCount; ++f)
-      lane(packs, c, f) = lane(packs, count_ - 1, f);
+    if (!single)
+      for (std::size_t f = 0; f < TouchingPairs::kLaneCount; ++f)
+        lane(packs, c, f) = lane(packs, count_ - 1, f);
     if (!one_set) pair_coefficients_[c] = pair_coefficients_[count_ - 1];
   }
   const bool damped = models.damping != DampingModel::none;
@@ -695,15 +830,26 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   // block inside one phase of a mixture; the walls' materials count in the table's size, so the
   // size alone does not tell): the law takes that pair's coefficients as the whole table.
   const bool same = uniform.alike;
-  const bool mixed = models.precision == LawPrecision::mixed;
-  BatchLaw law = batch_law_for<RollingModel::none>(damped, one_set, same, mixed);
-  if (models.rolling == RollingModel::constant_torque)
-    law = batch_law_for<RollingModel::constant_torque>(damped, one_set, same, mixed);
-  else if (models.rolling == RollingModel::cdt)
-    law = batch_law_for<RollingModel::cdt>(damped, one_set, same, mixed);
   const PairCoefficients* table = materials.particle_pair_table();
-  law(packs, pack_count, pair_coefficients_.data(), one_set ? table + pair_coefficients_[0] : table,
-      models.constant_torque.wait_collision_time, dt_s, uniform);
+  const PairCoefficients* coefficients = one_set ? table + pair_coefficients_[0] : table;
+  if (single) {
+    SingleLaw law = single_law_for<RollingModel::none>(damped, one_set, same);
+    if (models.rolling == RollingModel::constant_torque)
+      law = single_law_for<RollingModel::constant_torque>(damped, one_set, same);
+    else if (models.rolling == RollingModel::cdt)
+      law = single_law_for<RollingModel::cdt>(damped, one_set, same);
+    law(float_packs_.data(), packs, pack_count, pair_coefficients_.data(), coefficients,
+        models.constant_torque.wait_collision_time, dt_s, uniform);
+  } else {
+    const bool mixed = models.precision == LawPrecision::mixed;
+    BatchLaw law = batch_law_for<RollingModel::none>(damped, one_set, same, mixed);
+    if (models.rolling == RollingModel::constant_torque)
+      law = batch_law_for<RollingModel::constant_torque>(damped, one_set, same, mixed);
+    else if (models.rolling == RollingModel::cdt)
+      law = batch_law_for<RollingModel::cdt>(damped, one_set, same, mixed);
+    law(packs, pack_count, pair_coefficients_.data(), coefficients, models.constant_torque.wait_collision_time,
+        dt_s, uniform);
+  }
   std::size_t c_written = 0;
 #ifdef PLOWSHARE_PACK_TRANSPOSE
   for (; c_written + kPack <= count_; c_written += kPack) {

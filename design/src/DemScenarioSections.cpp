@@ -85,7 +85,9 @@ void parse_models(const DemScenarioTable& t, DemScenario& s) {
   if (t.has("law_precision")) {
     const std::string precision = t.string("law_precision");
     if (precision == "mixed") m.precision = dem::LawPrecision::mixed;
-    else if (precision != "double") t.fail("law_precision", "expected \"double\" or \"mixed\", got \"" + precision + "\"");
+    else if (precision == "float") m.precision = dem::LawPrecision::single;
+    else if (precision != "double")
+      t.fail("law_precision", "expected \"double\", \"mixed\" or \"float\", got \"" + precision + "\"");
   }
   if (auto e = m.validate()) t.fail_here(*e);
 }

@@ -113,13 +113,13 @@ TEST_P(BatchKernelThreaded, GivesTheScalarKernelsBits) {
   EXPECT_TRUE(same_bits(batch.omega, scalar.omega));
 }
 
-// The force law in float (MixedPrecisionBatchLaw.h) against the double law, two steps from
-// the same state of a colliding bed (its contacts' histories included, so that the second
-// step's forces also read the histories the first one stored): every sphere's force and torque
-// and every contact's tangential history within a hundred float roundings (1.2e-5) of the
-// largest; a wrong factor anywhere in the law would give differences of the order of the
-// values themselves.
-TEST_P(BatchKernelThreaded, MixedPrecisionGivesTheDoubleLawsForces) {
+// The force law in float (MixedPrecisionBatchLaw.h), and the whole law in float
+// (SinglePrecisionBatchLaw.h), against the double law, two steps from the same state of a
+// colliding bed (its contacts' histories included, so that the second step's forces also read
+// the histories the first one stored): every sphere's force and torque and every contact's
+// tangential history within a hundred float roundings (1.2e-5) of the largest; a wrong factor
+// anywhere in the law would give differences of the order of the values themselves.
+TEST_P(BatchKernelThreaded, ReducedPrecisionGivesTheDoubleLawsForces) {
   SimulationSettings s = colliding_bed(GetParam());
   Simulation bed = test::make_simulation(s);
   bed.run_steps(300);
@@ -142,39 +142,46 @@ TEST_P(BatchKernelThreaded, MixedPrecisionGivesTheDoubleLawsForces) {
     return out;
   };
   const Stepped full = two_steps(LawPrecision::double_precision);
-  const Stepped mixed = two_steps(LawPrecision::mixed);
-  ASSERT_EQ(mixed.histories.size(), full.histories.size());
-  const auto relative = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
-    return largest_difference(a, b) / largest_norm(b);
-  };
-  const double df = relative(mixed.particles.force, full.particles.force);
-  const double dt = relative(mixed.particles.torque, full.particles.torque);
-  const double dh = relative(mixed.histories, full.histories);
-  std::printf("  mixed against double, two steps: force %.2g, torque %.2g, history %.2g of the largest\n",
-              df, dt, dh);
-  const double bound = 100.0 * FLT_EPSILON;
-  EXPECT_LT(df, bound);
-  EXPECT_LT(dt, bound);
-  EXPECT_LT(dh, bound);
-  EXPECT_GT(df, 0.0);  // the law did run in float
+  for (LawPrecision precision : {LawPrecision::mixed, LawPrecision::single}) {
+    const char* name = precision == LawPrecision::mixed ? "mixed" : "float";
+    const Stepped reduced = two_steps(precision);
+    ASSERT_EQ(reduced.histories.size(), full.histories.size());
+    const auto relative = [](const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+      return largest_difference(a, b) / largest_norm(b);
+    };
+    const double df = relative(reduced.particles.force, full.particles.force);
+    const double dt = relative(reduced.particles.torque, full.particles.torque);
+    const double dh = relative(reduced.histories, full.histories);
+    std::printf("  %s against double, two steps: force %.2g, torque %.2g, history %.2g of the largest\n", name,
+                df, dt, dh);
+    const double bound = 100.0 * FLT_EPSILON;
+    EXPECT_LT(df, bound) << name;
+    EXPECT_LT(dt, bound) << name;
+    EXPECT_LT(dh, bound) << name;
+    EXPECT_GT(df, 0.0) << name;  // the law did run in float
+  }
 }
 
-// Mixed precision is the batch law's; where the pairs take the scalar law it is said so.
+// Mixed and single precision are the batch law's; where the pairs take the scalar law it is
+// said so.
 TEST(MixedPrecisionLaw, IsNamedWhereItHasNoEffect) {
-  SimulationSettings s = test::turning_drum_bed(50, 0);
-  s.threads = 1;
-  s.models.precision = LawPrecision::mixed;
-  const auto said = [](const Simulation& sim) {
-    return std::ranges::any_of(sim.warnings(), [](const std::string& w) {
-      return w.find("law_precision mixed has no effect") != std::string::npos;
-    });
-  };
-  EXPECT_FALSE(said(test::make_simulation(s)));
-  s.energy_ledger = true;
-  EXPECT_TRUE(said(test::make_simulation(s)));
-  s.energy_ledger = false;
-  s.models.rolling = RollingModel::epsd;
-  EXPECT_TRUE(said(test::make_simulation(s)));
+  for (const auto& [precision, name] :
+       {std::pair{LawPrecision::mixed, "law_precision mixed has no effect"},
+        std::pair{LawPrecision::single, "law_precision float has no effect"}}) {
+    SimulationSettings s = test::turning_drum_bed(50, 0);
+    s.threads = 1;
+    s.models.precision = precision;
+    const auto said = [name](const Simulation& sim) {
+      return std::ranges::any_of(sim.warnings(),
+                                 [name](const std::string& w) { return w.find(name) != std::string::npos; });
+    };
+    EXPECT_FALSE(said(test::make_simulation(s))) << name;
+    s.energy_ledger = true;
+    EXPECT_TRUE(said(test::make_simulation(s))) << name;
+    s.energy_ledger = false;
+    s.models.rolling = RollingModel::epsd;
+    EXPECT_TRUE(said(test::make_simulation(s))) << name;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -142,9 +142,19 @@ double worst_energy_change_of_elastic_bed(TangentialModel tangential, LawPrecisi
 }
 
 TEST(EnergyConservationSlow, FrictionlessElasticBedKeepsTotalEnergy) {
-  EXPECT_LT(worst_energy_change_of_elastic_bed(TangentialModel::none, LawPrecision::double_precision), 1e-3);
-  EXPECT_LT(worst_energy_change_of_elastic_bed(TangentialModel::mindlin, LawPrecision::double_precision), 1e-3);
-  EXPECT_LT(worst_energy_change_of_elastic_bed(TangentialModel::mindlin, LawPrecision::mixed), 1e-3);
+  const struct {
+    TangentialModel tangential;
+    LawPrecision precision;
+    const char* name;
+  } cases[] = {{TangentialModel::none, LawPrecision::double_precision, "no tangential, double"},
+               {TangentialModel::mindlin, LawPrecision::double_precision, "Mindlin, double"},
+               {TangentialModel::mindlin, LawPrecision::mixed, "Mindlin, mixed"},
+               {TangentialModel::mindlin, LawPrecision::single, "Mindlin, float"}};
+  for (const auto& c : cases) {
+    const double change = worst_energy_change_of_elastic_bed(c.tangential, c.precision);
+    std::printf("  %s: largest change of the total energy %.2g\n", c.name, change);
+    EXPECT_LT(change, 1e-3) << c.name;
+  }
 }
 
 // Pair forces computed by several threads: contributions a thread makes to spheres beyond its

@@ -127,24 +127,33 @@ TEST(HertzImpact, ExactModeReboundsWithSetRestitutionAtAnySpeed) {
   }
 }
 
-// The force law in float (MixedPrecisionBatchLaw.h) meets the same bounds: Hertz time and peak
-// force within 2 %, the exact mode's restitution within 1 % at every speed, and it rebounds as
-// the double law does to a few parts in a million (a relative 6e-8 per operation).
-TEST(HertzImpact, MixedPrecisionPairMatchesHertzAndTheDoubleLaw) {
+// The force law in float (MixedPrecisionBatchLaw.h), and the whole law in float with its
+// levers (SinglePrecisionBatchLaw.h), meet the same bounds: Hertz time and peak force within
+// 2 %, the exact mode's restitution within 1 % at every speed; and each rebounds as the double
+// law does to within a few float roundings summed over the impact's steps.
+TEST(HertzImpact, ReducedPrecisionPairsMatchHertzAndTheDoubleLaw) {
   const Material m = test_material();
   const double r1 = 1e-3, r2 = 1.5e-3;
   const double m1 = sphere_mass(m, r1), m2 = sphere_mass(m, r2);
-  const auto undamped = sphere_sphere(DampingModel::none, 1.0, 0.5, r1, r2, LawPrecision::mixed);
-  expect_hertz(undamped, effective_youngs(m), r1 * r2 / (r1 + r2), m1 * m2 / (m1 + m2), 0.5);
-  for (double e : {0.3, 0.5, 0.9}) {
-    for (double v : {0.05, 0.5, 3.0}) {
-      const auto mixed = sphere_sphere(DampingModel::restitution_exact, e, v, 1e-3, 1e-3, LawPrecision::mixed);
-      const auto full = sphere_sphere(DampingModel::restitution_exact, e, v, 1e-3, 1e-3);
-      EXPECT_NEAR(mixed.restitution / e, 1.0, 0.01) << "e=" << e << " v=" << v;
-      EXPECT_NEAR(mixed.restitution / full.restitution, 1.0, 1e-5) << "e=" << e << " v=" << v;
-      EXPECT_NEAR(mixed.peak_force_n / full.peak_force_n, 1.0, 1e-5) << "e=" << e << " v=" << v;
-      EXPECT_NEAR(mixed.contact_time_s / full.contact_time_s, 1.0, 1e-3) << "e=" << e << " v=" << v;
+  for (LawPrecision precision : {LawPrecision::mixed, LawPrecision::single}) {
+    const char* name = precision == LawPrecision::mixed ? "mixed" : "float";
+    const auto undamped = sphere_sphere(DampingModel::none, 1.0, 0.5, r1, r2, precision);
+    expect_hertz(undamped, effective_youngs(m), r1 * r2 / (r1 + r2), m1 * m2 / (m1 + m2), 0.5);
+    double worst_e = 0.0, worst_f = 0.0;
+    for (double e : {0.3, 0.5, 0.9}) {
+      for (double v : {0.05, 0.5, 3.0}) {
+        const auto reduced = sphere_sphere(DampingModel::restitution_exact, e, v, 1e-3, 1e-3, precision);
+        const auto full = sphere_sphere(DampingModel::restitution_exact, e, v, 1e-3, 1e-3);
+        EXPECT_NEAR(reduced.restitution / e, 1.0, 0.01) << name << " e=" << e << " v=" << v;
+        worst_e = std::max(worst_e, std::abs(reduced.restitution / full.restitution - 1.0));
+        worst_f = std::max(worst_f, std::abs(reduced.peak_force_n / full.peak_force_n - 1.0));
+        EXPECT_NEAR(reduced.restitution / full.restitution, 1.0, 1e-5) << name << " e=" << e << " v=" << v;
+        EXPECT_NEAR(reduced.peak_force_n / full.peak_force_n, 1.0, 1e-5) << name << " e=" << e << " v=" << v;
+        EXPECT_NEAR(reduced.contact_time_s / full.contact_time_s, 1.0, 1e-3) << name << " e=" << e << " v=" << v;
+      }
     }
+    std::printf("  %s law against double: restitution within %.2g, peak force within %.2g\n", name, worst_e,
+                worst_f);
   }
 }
 
@@ -192,9 +201,10 @@ TEST(HertzImpact, ExactModeSolverAgreesWithThePaperLawUnderHertz) {
 
 // Linear momentum with either law precision; angular momentum too where no rolling torque acts
 // (the constant-torque model's force pair is not central, so it turns the pair as a whole):
-// the mixed law's torques take their levers in double for this.
+// the mixed law takes its torques' levers in double for this, the float law does not.
 TEST(HertzImpact, ObliqueImpactConservesMomentum) {
-  for (LawPrecision precision : {LawPrecision::double_precision, LawPrecision::mixed}) {
+  for (LawPrecision precision :
+       {LawPrecision::double_precision, LawPrecision::mixed, LawPrecision::single}) {
     for (RollingModel rolling : {RollingModel::constant_torque, RollingModel::none}) {
       SimulationSettings s;
       s.materials = {test_material(0.5, 0.4, 0.2)};
@@ -224,16 +234,18 @@ TEST(HertzImpact, ObliqueImpactConservesMomentum) {
         sim.step();
         contact_steps += sim.particle_contacts();
       }
-      const bool mixed = precision == LawPrecision::mixed;
+      const char* name = precision == LawPrecision::double_precision ? "double"
+                         : precision == LawPrecision::mixed          ? "mixed"
+                                                                     : "float";
       ASSERT_GT(contact_steps, 100u);
-      EXPECT_LT(norm(momentum() - before) / (norm(before) + 1e-12), 1e-12) << mixed;
+      EXPECT_LT(norm(momentum() - before) / (norm(before) + 1e-12), 1e-12) << name;
       // Rounding accumulates over the 40 000 steps: 7.3e-13 with the double law, 1.4e-12 with the
-      // mixed one (2026-12-21). The bound sits above both and far below what float levers gave
-      // (2.5e-9 in the clump collision tests).
+      // mixed one, 1.8e-10 with the float law, whose levers are float (2026-12-21). The bounds sit
+      // a few times above each; a lever of the wrong length would break it by orders of magnitude.
       if (rolling == RollingModel::none) {
         const double dl = norm(angular_momentum() - l_before) / norm(l_before);
-        std::printf("  angular momentum change, %s law: %.2g\n", mixed ? "mixed" : "double", dl);
-        EXPECT_LT(dl, 1e-11) << mixed;
+        std::printf("  angular momentum change, %s law: %.2g\n", name, dl);
+        EXPECT_LT(dl, precision == LawPrecision::single ? 1e-9 : 1e-11) << name;
       }
     }
   }

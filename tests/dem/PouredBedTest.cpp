@@ -72,8 +72,9 @@ TEST(PouredBedSlowThreaded, SolidFractionIsInTheRandomPackingRange) {
 }
 
 // Column collapse in a slot: settle behind a gate, remove it, measure the slope of the heap.
-double repose_angle_deg(double mu, double crr) {
+double repose_angle_deg(double mu, double crr, LawPrecision precision = LawPrecision::double_precision) {
   SimulationSettings s = bed_settings(mu, crr);
+  s.models.precision = precision;
   const double depth = 8 * kR, width = 16 * kR, length = 70 * kR;
   WallSettings slot = test::box_wall({0, 0, 0}, {length, depth, 1.0}, true);
   WallSettings gate;
@@ -119,6 +120,14 @@ TEST(PouredBedSlowThreaded, ReposeAngleGrowsWithFrictionAndRollingResistance) {
   EXPECT_GT(low, 1.0);
   EXPECT_LT(high, 60.0);
   EXPECT_GT(high, low + 8.0);
+  // The law in float (SinglePrecisionBatchLaw.h) holds the same heap: its histories and static
+  // friction carry float precision, and a heap that crept or slid would stand lower. The two
+  // runs part as chaotic flows do, so the angles agree to the heap's scatter, not to bits
+  // (42.8 and 41.1 deg on 2026-12-21; the scatter between fills was not measured); halving
+  // friction and dropping rolling resistance takes the heap 30 deg lower (above).
+  const double high_float = repose_angle_deg(0.6, 0.3, LawPrecision::single);
+  std::printf("repose angle in float: mu 0.6 / Crr 0.3 -> %.1f deg\n", high_float);
+  EXPECT_NEAR(high_float, high, 3.0);
 }
 
 }  // namespace

@@ -176,14 +176,18 @@ TEST(DemScenario, UnknownReferencesAndModelsAreRefused) {
             std::string::npos);
 }
 
-TEST(DemScenario, LawPrecisionIsDoubleOrMixed) {
+TEST(DemScenario, LawPrecisionIsDoubleMixedOrFloat) {
   auto mixed = parse_dem_scenario(variant("rolling = \"epsd\"", "rolling = \"cdt\"\nlaw_precision = \"mixed\""),
                                   "case.toml", "");
   ASSERT_TRUE(mixed.ok()) << mixed.error();
   EXPECT_EQ(mixed.value().simulation.models.precision, dem::LawPrecision::mixed);
-  const std::string single = variant("rolling = \"epsd\"", "rolling = \"epsd\"\nlaw_precision = \"single\"");
-  EXPECT_EQ(error_of(single), "case.toml:" + std::to_string(line_of(single, "law_precision")) +
-                                  ": models.law_precision: expected \"double\" or \"mixed\", got \"single\"");
+  auto single = parse_dem_scenario(variant("rolling = \"epsd\"", "rolling = \"cdt\"\nlaw_precision = \"float\""),
+                                   "case.toml", "");
+  ASSERT_TRUE(single.ok()) << single.error();
+  EXPECT_EQ(single.value().simulation.models.precision, dem::LawPrecision::single);
+  const std::string wrong = variant("rolling = \"epsd\"", "rolling = \"epsd\"\nlaw_precision = \"single\"");
+  EXPECT_EQ(error_of(wrong), "case.toml:" + std::to_string(line_of(wrong, "law_precision")) +
+                                 ": models.law_precision: expected \"double\", \"mixed\" or \"float\", got \"single\"");
 }
 
 TEST(DemScenario, SyntaxErrorsGiveTheLine) {

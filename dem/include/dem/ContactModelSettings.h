@@ -28,9 +28,10 @@ struct EpsdRollingParams {
 };
 
 // The arithmetic of the batch contact law (TouchingPairs.cpp): all double, or its force law in
-// float between double geometry and double sums (MixedPrecisionBatchLaw.h). Contacts that the
-// batch law does not cover (walls, meshes, other models, the energy ledger) stay in double.
-enum class LawPrecision { double_precision, mixed };
+// float between double geometry and double sums (MixedPrecisionBatchLaw.h), or all of it in
+// float from the normal and overlap to the torques (SinglePrecisionBatchLaw.h). Contacts that
+// the batch law does not cover (walls, meshes, other models, the energy ledger) stay in double.
+enum class LawPrecision { double_precision, mixed, single };
 
 struct ContactModelSettings {
   NormalModel normal = NormalModel::hertz;

@@ -105,6 +105,8 @@ class alignas(64) TouchingPairs {
   void evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
                       const ContactModelSettings& models, ContactHistoryStore& history,
                       double dt_s, UniformSpheres uniform);
+  void fill_float_packs(const ParticleStore& p, const ContactHistoryStore& history,
+                        UniformSpheres uniform);
 
   std::vector<std::uint32_t> list_index_;  // k of the pair in the neighbour list
   std::vector<std::uint32_t> first_;       // i
@@ -112,6 +114,8 @@ class alignas(64) TouchingPairs {
   std::vector<ContactPower> absorbed_;     // filled only with the energy ledger
   // Packs of contacts (TouchingPairs.cpp): the batch kernel's inputs and both kernels' results.
   std::vector<double> packs_;
+  // The single-precision law's inputs (SinglePrecisionBatchLaw.h); its results go to packs_.
+  std::vector<float> float_packs_;
   std::vector<std::uint32_t> pair_coefficients_;
   std::size_t capacity_ = 0;
   std::size_t count_ = 0;
