@@ -188,11 +188,9 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
     return "'" + path + "' is not a plowshare DEM checkpoint";
   Fingerprint f;
   in.read(reinterpret_cast<char*>(&f), sizeof f);
-  const Fingerprint g = fingerprint(sim);
-  if (!in || f.materials != g.materials || f.walls != g.walls || f.time_step_s != g.time_step_s ||
-      f.start_time_s != g.start_time_s || f.clump_templates != g.clump_templates)
-    return "checkpoint '" + path +
-           "' was written by a different set-up (materials, walls, clump templates or time step differ)";
+  if (!in) return "checkpoint '" + path + "' is truncated";
+  // The digests first, so that what differs is named; the fingerprint's counts after them (a
+  // version 2 file has only those).
   if (!version2) {
     SetupDigest written;
     if (!get_digest(in, written)) return "checkpoint '" + path + "' is truncated";
@@ -206,6 +204,11 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
              " differ from this run's; continue it with the scenario that wrote it, or start anew";
     }
   }
+  const Fingerprint g = fingerprint(sim);
+  if (f.materials != g.materials || f.walls != g.walls || f.time_step_s != g.time_step_s ||
+      f.start_time_s != g.start_time_s || f.clump_templates != g.clump_templates)
+    return "checkpoint '" + path +
+           "' was written by a different set-up (materials, walls, clump templates or time step differ)";
   std::uint64_t step = 0;
   in.read(reinterpret_cast<char*>(&step), sizeof step);
   ParticleStore p;

@@ -2,6 +2,9 @@
 
 #include <bit>
 #include <optional>
+#include <type_traits>
+
+#include "dem/TouchingPairs.h"
 
 namespace plowshare::dem {
 namespace {
@@ -60,10 +63,15 @@ std::uint64_t materials_digest(const SimulationSettings& s) {
   return d.value();
 }
 
-std::uint64_t models_digest(const ContactModelSettings& m) {
+// The precision the sphere pairs are computed in, not the one asked for: with models or an
+// energy ledger that the batch law does not cover they take the double scalar law whatever the
+// setting says, and with the ledger switched on a float run would go on in double.
+std::uint64_t models_digest(const ContactModelSettings& m, bool energy_ledger) {
+  const LawPrecision used =
+      TouchingPairs::batch_kernel_covers(m, energy_ledger) ? m.precision : LawPrecision::double_precision;
   Digest d;
   d.add(m.normal).add(m.damping).add(m.tangential).add(m.rolling).add(m.cohesion)
-      .add(m.constant_torque.wait_collision_time).add(m.epsd.stiffness_factor).add(m.precision);
+      .add(m.constant_torque.wait_collision_time).add(m.epsd.stiffness_factor).add(used);
   return d.value();
 }
 
@@ -114,7 +122,7 @@ std::uint64_t clump_templates_digest(const std::vector<ClumpTemplate>& templates
 SetupDigest setup_digest(const SimulationSettings& s, double time_step_s) {
   SetupDigest out;
   out.materials = materials_digest(s);
-  out.models = models_digest(s.models);
+  out.models = models_digest(s.models, s.energy_ledger);
   out.walls = walls_digest(s.walls);
   out.meshes = meshes_digest(s.meshes);
   out.clump_templates = clump_templates_digest(s.clump_templates);

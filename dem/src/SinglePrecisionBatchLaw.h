@@ -4,17 +4,16 @@
 // contact in float the unit normal and the overlap (found in double from the positions), the
 // difference of the two velocities and of the two spins (taken in double before rounding, so
 // that spheres moving together see no rounding gap as relative motion), both spins, the
-// tangential history and the age; the law runs Hertz, the dashpot, Mindlin with its turn and
-// cap, the rolling torque and the torques' levers in float, eight contacts to a 256-bit
-// register, and writes its force, torques and history as doubles into the double packs, where
-// the sums and the history store read them as from the double law. The age is advanced in
-// double there too.
+// tangential history rounded and the age; the fill also puts the history and the age into the
+// double packs. The law runs Hertz, the dashpot, Mindlin with its turn and cap, the rolling
+// torque and the torques' levers in float, eight contacts to a 256-bit register, adds the
+// history's changes in double, and writes its force, torques and history as doubles into the
+// double packs, where the sums and the history store read them as from the double law. The age
+// is advanced in double there too.
 //
 // What float costs, measured (tests, docs/dem-engine.md): a pair's torques balance the moment of
-// its force to float precision (angular momentum to about 1e-7 of its scale per collision,
-// against 1e-12 in double and in the mixed law); the tangential history carries float's 24 bits
-// between steps, so increments below about 6e-8 of it are lost; the forces are within a few
-// float roundings of the double law's.
+// its force to float precision (angular momentum to 3.6e-10 over an oblique impact against
+// 7.3e-13 in double); the forces are within a few float roundings of the double law's.
 #include <cmath>
 #include <cstdint>
 
@@ -53,7 +52,6 @@ void batch_contact_law(const float* __restrict float_packs, double* __restrict p
                        std::size_t pack_count, const std::uint32_t* __restrict pair_index,
                        const PairCoefficients* __restrict table, bool wait_collision_time,
                        double dt_s, UniformSpheres uniform) {
-  const float dt = float(dt_s);
   for (std::size_t pk = 0; pk < pack_count; ++pk) {
     const float* __restrict in = float_packs + pk * kPackFloats;
     double* __restrict out = packs + pk * TouchingPairs::kPackDoubles;
@@ -91,13 +89,19 @@ void batch_contact_law(const float* __restrict float_packs, double* __restrict p
 
       const Vec3f vt = relative_velocity - vn * n;
       const float gamma_t = kDamped ? float(cc.damping_factor * cc.sqrt_eight_shear) * root_rd_m : 0.0f;
-      Vec3f xi = load(in, kTx, l);
+      // The history is carried in double between steps, as the mixed law does: the turn onto
+      // the plane is found in float and added as a change, and so is the step's shear, so that
+      // increments far below the history's own size still add up. Rounded between steps, it
+      // stood heaps lower (1.1 to 3.1 deg on each of four fills; PouredBedTest.cpp).
+      const Vec3 xi_before = TouchingPairs::load(out, TouchingPairs::kTx, l);
+      Vec3f xi = load(in, kTx, l);  // xi_before, rounded
       const float len2_old = norm2(xi);
       const Vec3f projected = xi - dot(xi, n) * n;
       const float len2_new = norm2(projected);
       const Vec3f rescaled = projected * std::sqrt(len2_old / len2_new);
-      xi = pick(len2_old <= 0.0f, xi, pick(len2_new > 0.0f, rescaled, projected));
-      xi = xi + dt * vt;
+      const Vec3f turned = pick(len2_old <= 0.0f, xi, pick(len2_new > 0.0f, rescaled, projected));
+      const Vec3 xi_d = xi_before + to_double(turned - xi) + dt_s * to_double(vt);
+      xi = to_float(xi_d);
       const float kt = 8.0f * float(cc.effective_shear_pa) * sqrt_rd;
       Vec3f ft = -kt * xi - gamma_t * vt;
       const float ft_mag2 = norm2(ft);
@@ -106,9 +110,11 @@ void batch_contact_law(const float* __restrict float_packs, double* __restrict p
       const Vec3f ft_capped = ft * (ft_max / std::sqrt(ft_mag2));
       const Vec3f xi_capped = (-1.0f / kt) * (ft_capped + gamma_t * vt);
       ft = pick(sliding, ft_capped, ft);
-      xi = pick(sliding, xi_capped, xi);
       force = force + ft;
-      store(out, TouchingPairs::kTx, l, xi);
+      const Vec3 xi_capped_d = to_double(xi_capped);
+      TouchingPairs::store(out, TouchingPairs::kTx, l,
+                           Vec3{sliding ? xi_capped_d.x : xi_d.x, sliding ? xi_capped_d.y : xi_d.y,
+                                sliding ? xi_capped_d.z : xi_d.z});
 
       Vec3f torque_only_force{0.0f, 0.0f, 0.0f};
       Vec3f couple{0.0f, 0.0f, 0.0f};

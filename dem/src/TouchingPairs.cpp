@@ -383,7 +383,6 @@ void TouchingPairs::reserve(std::size_t pairs) {
     absorbed_.resize(capacity_);
     pair_coefficients_.resize(capacity_ + kPack);
     packs_.resize((capacity_ / kPack + 1) * kPackDoubles);
-    float_packs_.resize((capacity_ / kPack + 1) * single_precision::kPackFloats);
   }
 }
 
@@ -604,6 +603,9 @@ inline void store_floats(float* pack, std::size_t field, std::size_t l, __m256d 
 // the positions, the differences of velocities and spins) is found in double and then rounded.
 void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistoryStore& history,
                                      UniformSpheres uniform) {
+  // Only runs in float have them; sized with the double packs' capacity, so only as it grows.
+  if (float_packs_.size() < (capacity_ / kPack + 1) * sp::kPackFloats)
+    float_packs_.resize((capacity_ / kPack + 1) * sp::kPackFloats);
   float* __restrict fpacks = float_packs_.data();
   double* __restrict packs = packs_.data();
   const Vec3* __restrict position = p.position.data();
@@ -660,7 +662,9 @@ void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistor
     store_floats(fpack, sp::kTy, l, h.y);
     store_floats(fpack, sp::kTz, l, h.z);
     store_floats(fpack, sp::kAge, l, h.w);
-    _mm256_storeu_pd(packs + (c_begin / kPack) * kPackDoubles + kAge * kPack + l, h.w);
+    double* pack = packs + (c_begin / kPack) * kPackDoubles;
+    store_quartet3(pack, kTx, l, h.x, h.y, h.z);
+    _mm256_storeu_pd(pack + kAge * kPack + l, h.w);
   }
 #endif
   for (std::size_t c = c_begin; c < count; ++c) {
@@ -678,6 +682,7 @@ void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistor
     const PairHistory& s = state[list_index[c]];
     store_float(fpacks, c, sp::kTx, s.tangential_m);
     float_lane(fpacks, c, sp::kAge) = float(s.age_s);
+    store(packs + (c / kPack) * kPackDoubles, kTx, c % kPack, s.tangential_m);
     lane(packs, c, kAge) = s.age_s;
   }
   if (!uniform.alike)
@@ -691,7 +696,7 @@ void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistor
   const std::size_t pack_count = (count + kPack - 1) / kPack;
   for (std::size_t c = count; c < pack_count * kPack; ++c) {
     for (std::size_t f = 0; f < sp::kLaneCount; ++f) float_lane(fpacks, c, f) = float_lane(fpacks, count - 1, f);
-    lane(packs, c, kAge) = lane(packs, count - 1, kAge);
+    for (std::size_t f = kTx; f <= kAge; ++f) lane(packs, c, f) = lane(packs, count - 1, f);
   }
 }
 

@@ -72,7 +72,8 @@ TEST(PouredBedSlowThreaded, SolidFractionIsInTheRandomPackingRange) {
 }
 
 // Column collapse in a slot: settle behind a gate, remove it, measure the slope of the heap.
-double repose_angle_deg(double mu, double crr, LawPrecision precision = LawPrecision::double_precision) {
+double repose_angle_deg(double mu, double crr, LawPrecision precision = LawPrecision::double_precision,
+                        std::uint64_t seed = 9) {
   SimulationSettings s = bed_settings(mu, crr);
   s.models.precision = precision;
   const double depth = 8 * kR, width = 16 * kR, length = 70 * kR;
@@ -82,7 +83,7 @@ double repose_angle_deg(double mu, double crr, LawPrecision precision = LawPreci
   gate.point_m = {width, 0, 0};
   gate.normal = {-1, 0, 0};
   s.walls = {slot, gate};
-  s.particles = loose_fill({0, 0, 0}, {width, depth, 0.12}, 1000, 9);
+  s.particles = loose_fill({0, 0, 0}, {width, depth, 0.12}, 1000, seed);
   Simulation sim = test::make_simulation(s);
   sim.run_steps(14000);
   sim.set_wall_enabled(1, false);
@@ -120,14 +121,23 @@ TEST(PouredBedSlowThreaded, ReposeAngleGrowsWithFrictionAndRollingResistance) {
   EXPECT_GT(low, 1.0);
   EXPECT_LT(high, 60.0);
   EXPECT_GT(high, low + 8.0);
-  // The law in float (SinglePrecisionBatchLaw.h) holds the same heap: its histories and static
-  // friction carry float precision, and a heap that crept or slid would stand lower. The two
-  // runs part as chaotic flows do, so the angles agree to the heap's scatter, not to bits
-  // (42.8 and 41.1 deg on 2026-12-21; the scatter between fills was not measured); halving
-  // friction and dropping rolling resistance takes the heap 30 deg lower (above).
-  const double high_float = repose_angle_deg(0.6, 0.3, LawPrecision::single);
-  std::printf("repose angle in float: mu 0.6 / Crr 0.3 -> %.1f deg\n", high_float);
-  EXPECT_NEAR(high_float, high, 3.0);
+}
+
+// The law in float (SinglePrecisionBatchLaw.h) stands the same heap. Runs in the two precisions
+// part as chaotic flows do, so a heap's angle agrees only to its scatter between fills (eight
+// fills, 2026-12-21: 42.5 +- 1.4 deg in double, 42.6 +- 1.9 in float, 41.7 +- 1.1 in mixed);
+// the means of three fills are compared, their difference's spread about 1.3 deg. A float law
+// that rounded the tangential history between steps stood heaps 1.1 to 3.1 deg lower on each
+// of four fills; halving friction and dropping rolling resistance takes them 30 deg lower.
+TEST(PouredBedSlowThreaded, ReposeAngleInFloatIsThatOfDouble) {
+  double in_double = 0.0, in_float = 0.0;
+  for (std::uint64_t seed : {9, 10, 11}) {
+    in_double += repose_angle_deg(0.6, 0.3, LawPrecision::double_precision, seed) / 3.0;
+    in_float += repose_angle_deg(0.6, 0.3, LawPrecision::single, seed) / 3.0;
+  }
+  std::printf("repose angle, mu 0.6 / Crr 0.3, mean of three fills: double %.1f deg, float %.1f deg\n", in_double,
+              in_float);
+  EXPECT_NEAR(in_float, in_double, 3.0);
 }
 
 }  // namespace

@@ -78,6 +78,25 @@ TEST(SetupDigest, EachChangeIsNamedByItsPartAndNoOther) {
             std::vector<std::string>{"the time step, gravity or start time"});
 }
 
+// The precision counts as the pairs are computed: the energy ledger sends a float run's pairs
+// to the double scalar law, and with epsd rolling the setting has no effect at all.
+TEST(SetupDigest, TheLawsPrecisionCountsWhereItActs) {
+  SimulationSettings single = every_part();
+  single.models.precision = LawPrecision::single;
+  SimulationSettings ledger = single;
+  ledger.energy_ledger = true;
+  EXPECT_EQ(setup_digest(ledger, 1e-5).differences(setup_digest(single, 1e-5)),
+            std::vector<std::string>{"the contact models"});
+  SimulationSettings plain = every_part();
+  plain.energy_ledger = true;
+  EXPECT_EQ(setup_digest(ledger, 1e-5), setup_digest(plain, 1e-5));  // both run in double
+  SimulationSettings epsd = every_part();
+  epsd.models.rolling = RollingModel::epsd;
+  SimulationSettings epsd_mixed = epsd;
+  epsd_mixed.models.precision = LawPrecision::mixed;
+  EXPECT_EQ(setup_digest(epsd_mixed, 1e-5), setup_digest(epsd, 1e-5));
+}
+
 TEST(SetupDigest, LeavesOutWhatChangesNoPhysics) {
   const SimulationSettings base = every_part();
   SimulationSettings renamed = base;
@@ -115,6 +134,13 @@ TEST(SetupDigest, ACheckpointRefusesAnotherSetUpAndNamesWhatDiffers) {
   EXPECT_NE(refused->find(path.string()), std::string::npos) << *refused;
   EXPECT_NE(refused->find("the materials or pair coefficients and the contact models differ"), std::string::npos)
       << *refused;
+
+  SimulationSettings other_step = small_bed();
+  other_step.time_step_s = 2e-5;
+  Simulation stepped = test::make_simulation(other_step);
+  const auto refused_step = read_checkpoint(path.string(), stepped);
+  ASSERT_TRUE(refused_step.has_value());
+  EXPECT_NE(refused_step->find("the time step, gravity or start time differ"), std::string::npos) << *refused_step;
 
   Simulation same = test::make_simulation(small_bed());
   EXPECT_FALSE(read_checkpoint(path.string(), same).has_value());

@@ -15,9 +15,11 @@ namespace plowshare::dem {
 // part differs. Names (of materials, walls, meshes, templates) are left out: they change
 // nothing a run computes. So are the thread count and the skin, which change the bits of a
 // continuation but not its physics, and everything a checkpoint holds (particles, clumps).
+// The energy ledger counts only through the law's precision, which it can switch to double.
+// Inflows are the caller's (RunController's), not the engine's set-up, and are not digested.
 struct SetupDigest {
   std::uint64_t materials = 0;        // materials and the explicit pair coefficients
-  std::uint64_t models = 0;           // the contact law's slots, their parameters, precision
+  std::uint64_t models = 0;           // the contact law's slots, their parameters, the precision used
   std::uint64_t walls = 0;            // analytic walls, their materials and motion
   std::uint64_t meshes = 0;           // mesh walls: vertices, triangles, labels, motion
   std::uint64_t clump_templates = 0;  // clump members and mass properties

@@ -17,7 +17,8 @@ namespace plowshare::design {
 
 // Bump when the engine's physics or the cell run's sampling change in a way the inputs do not
 // show: every finished run is then done again instead of reused.
-inline constexpr int kCellRunRevision = 2;
+// 3: the hash takes the engine's set-up digests (every earlier run is done again).
+inline constexpr int kCellRunRevision = 3;
 
 // 16 hex digits (FNV-1a, 64 bit) over the mesh (vertices, triangles, labels), the material,
 // the cell, the fidelity (revolutions averaged included: the force map covers them), the
