@@ -61,7 +61,7 @@ void put(std::ofstream& out, const std::vector<T>& v) {
 }
 
 void put_digest(std::ofstream& out, const SetupDigest& d) {
-  for (std::uint64_t v : {d.materials, d.models, d.walls, d.meshes, d.clump_templates, d.stepping})
+  for (std::uint64_t v : d.values())
     out.write(reinterpret_cast<const char*>(&v), sizeof v);
 }
 
@@ -189,8 +189,7 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
   Fingerprint f;
   in.read(reinterpret_cast<char*>(&f), sizeof f);
   if (!in) return "checkpoint '" + path + "' is truncated";
-  // The digests first, so that what differs is named; the fingerprint's counts after them (a
-  // version 2 file has only those).
+  // The digests, so that what differs is named.
   if (!version2) {
     SetupDigest written;
     if (!get_digest(in, written)) return "checkpoint '" + path + "' is truncated";
@@ -204,9 +203,10 @@ ErrorText read_checkpoint(const std::string& path, Simulation& sim,
              " differ from this run's; continue it with the scenario that wrote it, or start anew";
     }
   }
+  // A version 3 file's digests cover what the fingerprint counts; a version 2 file has only those.
   const Fingerprint g = fingerprint(sim);
-  if (f.materials != g.materials || f.walls != g.walls || f.time_step_s != g.time_step_s ||
-      f.start_time_s != g.start_time_s || f.clump_templates != g.clump_templates)
+  if (version2 && (f.materials != g.materials || f.walls != g.walls || f.time_step_s != g.time_step_s ||
+                   f.start_time_s != g.start_time_s || f.clump_templates != g.clump_templates))
     return "checkpoint '" + path +
            "' was written by a different set-up (materials, walls, clump templates or time step differ)";
   std::uint64_t step = 0;

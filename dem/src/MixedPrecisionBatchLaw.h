@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "FloatPairForces.h"
 #include "Vec3f.h"
 #include "dem/PairCoefficients.h"
 #include "dem/RollingResistance.h"
@@ -80,68 +81,22 @@ void batch_contact_law(double* __restrict packs, std::size_t pack_count,
       const Vec3f rolling_velocity = spin_j - spin_i;
       const Vec3f relative_omega = to_float(wi_d - wj_d);
 
-      const float sqrt_rd = std::sqrt(r_star * overlap);
-      const float vn = dot(relative_velocity, n);
-      const float elastic_fn = (2.0f / 3.0f) * (2.0f * float(cc.effective_youngs_pa) * sqrt_rd) * overlap;
-      float fn = elastic_fn;
-      float root_rd_m = 0.0f;
-      if constexpr (kDamped) {
-        root_rd_m = std::sqrt(sqrt_rd * m_star);
-        fn += float(cc.damping_factor * cc.sqrt_two_youngs) * root_rd_m * vn;
-      }
-      const float fn_abs = std::fabs(fn);
-      Vec3f force = -fn * n;
-
-      const Vec3f vt = relative_velocity - vn * n;
-      const float gamma_t = kDamped ? float(cc.damping_factor * cc.sqrt_eight_shear) * root_rd_m : 0.0f;
-      // The history is carried in double: the turn onto the plane is found in float and added as
-      // a change, and so is the step's shear, so that increments far below the history's own
-      // size (slow creep under a steady load) still add up.
-      const Vec3 xi_before = load(pack, kTx, l);
-      Vec3f xi = to_float(xi_before);
-      const float len2_old = norm2(xi);
-      const Vec3f projected = xi - dot(xi, n) * n;
-      const float len2_new = norm2(projected);
-      const Vec3f rescaled = projected * std::sqrt(len2_old / len2_new);
-      const Vec3f turned = pick(len2_old <= 0.0f, xi, pick(len2_new > 0.0f, rescaled, projected));
-      const Vec3 xi_d = xi_before + to_double(turned - xi) + dt_s * to_double(vt);
-      xi = to_float(xi_d);
-      const float kt = 8.0f * float(cc.effective_shear_pa) * sqrt_rd;
-      Vec3f ft = -kt * xi - gamma_t * vt;
-      const float ft_mag2 = norm2(ft);
-      const float ft_max = float(cc.friction) * fn_abs;
-      const bool sliding = ft_mag2 > ft_max * ft_max;
-      const Vec3f ft_capped = ft * (ft_max / std::sqrt(ft_mag2));
-      const Vec3f xi_capped = (-1.0f / kt) * (ft_capped + gamma_t * vt);
-      ft = pick(sliding, ft_capped, ft);
-      force = force + ft;
-      const Vec3 xi_capped_d = to_double(xi_capped);
-      store(pack, kTx, l, Vec3{sliding ? xi_capped_d.x : xi_d.x, sliding ? xi_capped_d.y : xi_d.y,
-                               sliding ? xi_capped_d.z : xi_d.z});
-
-      Vec3f torque_only_force{0.0f, 0.0f, 0.0f};
-      Vec3f couple{0.0f, 0.0f, 0.0f};
-      const bool rolling_on = cc.rolling_resistance > 0.0;
       const double age = pack[kAge * kPack + l];
-      if constexpr (kRolling == RollingModel::constant_torque) {
-        // The gate in double: age^8 R* against gate^8 m*^4 spans too many decades for float.
-        const bool open = !wait_collision_time | !(cc.rolling_gate_factor > 0.0) |
-                          ConstantTorqueRolling::past_collision_time(cc, age, ri * rj / (ri + rj),
-                                                                     mi * mj / (mi + mj));
-        const float vr2 = norm2(rolling_velocity);
-        const Vec3f f = (float(cc.rolling_resistance) * fn_abs / std::sqrt(vr2)) * rolling_velocity;
-        torque_only_force = pick(rolling_on & open & (vr2 > 1e-30f), f, Vec3f{0.0f, 0.0f, 0.0f});
-      } else if constexpr (kRolling == RollingModel::cdt) {
-        const float w2 = norm2(relative_omega);
-        const Vec3f m = (-float(cc.rolling_resistance) * elastic_fn * r_star / std::sqrt(w2)) * relative_omega;
-        couple = pick(rolling_on & (w2 > 0.0f), m - dot(m, n) * n, Vec3f{0.0f, 0.0f, 0.0f});
-      }
+      // The gate in double: age^8 R* against gate^8 m*^4 spans too many decades for float.
+      bool open = true;
+      if constexpr (kRolling == RollingModel::constant_torque)
+        open = !wait_collision_time | !(cc.rolling_gate_factor > 0.0) |
+               ConstantTorqueRolling::past_collision_time(cc, age, ri * rj / (ri + rj), mi * mj / (mi + mj));
+      const FloatPairForces f =
+          float_pair_forces<kRolling, kDamped>(cc, n, overlap, r_star, m_star, relative_velocity, rolling_velocity,
+                                               relative_omega, load(pack, kTx, l), open, dt_s);
+      store(pack, kTx, l, f.history_m);
       pack[kAge * kPack + l] = age + dt_s;
 
       // Back to double for the torques about each centre.
-      const Vec3 lever_force = to_double(force + torque_only_force);
-      const Vec3 couple_d = to_double(couple);
-      store(pack, kFx, l, to_double(force));
+      const Vec3 lever_force = to_double(f.force + f.torque_only_force);
+      const Vec3 couple_d = to_double(f.couple);
+      store(pack, kFx, l, to_double(f.force));
       store(pack, kTix, l, dem::cross(lever_i_d, lever_force) + couple_d);
       store(pack, kTjx, l, dem::cross(lever_j_d, -lever_force) - couple_d);
     }

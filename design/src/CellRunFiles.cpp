@@ -81,9 +81,7 @@ std::string cell_input_hash(const geometry::TriangleMesh& blade, const Plowshare
   // Every part of the engine's set-up that a checkpoint is checked against, the contact models
   // and pair coefficients among them: a change the lines above do not see still makes a new run.
   const dem::SetupDigest setup = dem::setup_digest(sc, sc.time_step_s);
-  for (std::uint64_t d : {setup.materials, setup.models, setup.walls, setup.meshes, setup.clump_templates,
-                          setup.stepping})
-    f.bytes(&d, sizeof d);
+  for (std::uint64_t d : setup.values()) f.bytes(&d, sizeof d);
   const int revolutions = in.fidelity.revolutions_averaged;
   f.bytes(&revolutions, sizeof revolutions);
   for (const auto& v : blade.vertices) {

@@ -220,23 +220,20 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   out.grains = wanted;
   out.blade_to_drum_gap_m = cell.drum_radius_m - radial_max;
   out.grain_extent_m = 2.0 * grain_radius;
-  if (out.grain_extent_m > out.blade_to_drum_gap_m * (1.0 + kGapTolerance)) {
-    out.warnings.push_back(
-        "a grain is " + millimetres(out.grain_extent_m) + " across, more than the " +
-        millimetres(out.blade_to_drum_gap_m) +
-        " radial gap between the blade's outermost point and the drum wall: grains may wedge there "
-        "and load the blade and the moment where a powder that passes through the gap would not "
-        "(finer grains, fidelity.particle_radius_m, or a wider gap avoid it)");
-  }
   out.blade_to_end_plate_gap_m = 0.5 * (cell.drum_length_m - (y_hi - y_lo));
-  if (out.grain_extent_m > out.blade_to_end_plate_gap_m * (1.0 + kGapTolerance)) {
-    out.warnings.push_back(
-        "a grain is " + millimetres(out.grain_extent_m) + " across, more than the " +
-        millimetres(out.blade_to_end_plate_gap_m) +
-        " axial gap between each end of the blade and the drum's end plate: grains may wedge there "
-        "and load the blade and the moment where a powder that passes through the gap would not "
-        "(finer grains, fidelity.particle_radius_m, or a longer drum, cell.drum_length_m, avoid it)");
-  }
+  // A grain exactly as wide as a gap passes (kGapTolerance): it touches the blade and the wall at once.
+  const auto warn_if_wider = [&out](double gap_m, const std::string& gap, const std::string& remedy) {
+    if (out.grain_extent_m > gap_m * (1.0 + kGapTolerance))
+      out.warnings.push_back("a grain is " + millimetres(out.grain_extent_m) + " across, more than the " +
+                             millimetres(gap_m) + " " + gap +
+                             ": grains may wedge there and load the blade and the moment where a powder that "
+                             "passes through the gap would not (finer grains, fidelity.particle_radius_m, or " +
+                             remedy + " avoid it)");
+  };
+  warn_if_wider(out.blade_to_drum_gap_m, "radial gap between the blade's outermost point and the drum wall",
+                "a wider gap");
+  warn_if_wider(out.blade_to_end_plate_gap_m, "axial gap between each end of the blade and the drum's end plate",
+                "a longer drum, cell.drum_length_m,");
   s.meshes.push_back(std::move(wall));
   out.plowshare_mesh = 0;
   out.particle_volume_m3 = double(wanted) * grain_volume;

@@ -174,6 +174,13 @@ TEST(SetupDigest, AVersionTwoCheckpointIsStillRead) {
   EXPECT_FALSE(e.has_value()) << *e;
   EXPECT_EQ(old.step_count(), 20u);
   EXPECT_EQ(old.particles().size(), sim.particles().size());
+  // Its own checks still hold: another time step is refused.
+  SimulationSettings other_step = small_bed();
+  other_step.time_step_s = 2e-5;
+  Simulation stepped = test::make_simulation(other_step);
+  const auto refused = read_checkpoint(path.string(), stepped);
+  ASSERT_TRUE(refused.has_value());
+  EXPECT_NE(refused->find("time step differ"), std::string::npos) << *refused;
   std::filesystem::remove(path);
 }
 

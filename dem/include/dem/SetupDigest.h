@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct SetupDigest {
   // models", ...), in the order of the fields; empty when they agree.
   std::vector<std::string> differences(const SetupDigest& other) const;
   bool operator==(const SetupDigest&) const = default;
+  // The six in the order of the fields, as a checkpoint and a run hash store them.
+  std::array<std::uint64_t, 6> values() const {
+    return {materials, models, walls, meshes, clump_templates, stepping};
+  }
 };
 
 // The time step is passed apart because the settings may leave it to the engine (0: its
