@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "dem/Checkpoint.h"
+#include "dem/ContactModelRegistry.h"
 #include "dem/RandomFill.h"
 #include "dem/Simulation.h"
 #include "LammpsBedWriter.h"
@@ -78,9 +79,9 @@ int main(int argc, char** argv) {
   const std::string final_checkpoint = optional_path(7);
   const std::string rolling = argc > 8 ? argv[8] : "constant_torque";
   const std::string peer_data = optional_path(9);
-  const std::string precision = argc > 10 ? argv[10] : "double";
-  if (precision != "double" && precision != "mixed" && precision != "float") {
-    std::fprintf(stderr, "law_precision: '%s' is not double, mixed or float\n", precision.c_str());
+  LawPrecision precision = LawPrecision::double_precision;
+  if (auto e = select_law_precision(argc > 10 ? argv[10] : "double", precision)) {
+    std::fprintf(stderr, "law_precision: %s\n", e->c_str());
     return 1;
   }
   if (rolling != "constant_torque" && rolling != "cdt") {
@@ -125,9 +126,7 @@ int main(int argc, char** argv) {
     s.particles = fill.value();
   }
   s.models.rolling = rolling == "cdt" ? RollingModel::cdt : RollingModel::constant_torque;
-  s.models.precision = precision == "mixed"   ? LawPrecision::mixed
-                       : precision == "float" ? LawPrecision::single
-                                              : LawPrecision::double_precision;
+  s.models.precision = precision;
   s.time_step_s = 5e-5;
   s.skin_m = skin_m;
   s.threads = omp_get_max_threads();

@@ -92,6 +92,31 @@ std::string_view contact_model_name(ContactSlot slot, const ContactModelSettings
   return "?";
 }
 
+namespace {
+struct PrecisionName {
+  LawPrecision precision;
+  std::string_view name;
+};
+constexpr PrecisionName kPrecisionNames[] = {
+    {LawPrecision::double_precision, "double"}, {LawPrecision::mixed, "mixed"}, {LawPrecision::single, "float"}};
+}  // namespace
+
+ErrorText select_law_precision(std::string_view name, LawPrecision& precision) {
+  for (const auto& e : kPrecisionNames) {
+    if (e.name == name) {
+      precision = e.precision;
+      return std::nullopt;
+    }
+  }
+  return "expected \"double\", \"mixed\" or \"float\", got \"" + std::string(name) + "\"";
+}
+
+std::string_view law_precision_name(LawPrecision precision) {
+  for (const auto& e : kPrecisionNames)
+    if (e.precision == precision) return e.name;
+  return "?";
+}
+
 ErrorText EpsdRollingParams::validate() const {
   if (!(stiffness_factor > 0.0)) return "epsd stiffness_factor must be > 0";
   return std::nullopt;

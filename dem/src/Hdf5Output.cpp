@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "Hdf5Attributes.h"
+#include "dem/ContactModelRegistry.h"
 #include "dem/Simulation.h"
 
 namespace plowshare::dem {
@@ -191,6 +192,8 @@ void Hdf5Output::on_start(const Simulation& sim) {
   }
   const hid_t root = H5Gopen2(file_, "/", H5P_DEFAULT);
   write_double_attribute(root, "time_step_s", sim.time_step_s());
+  write_string_attribute(root, "sphere_pair_law_precision",
+                         std::string(law_precision_name(sim.sphere_pair_precision())));
   write_string_attribute(root, "layout", "plowshare dem output 1 (docs/dem-output.md)");
   H5Gclose(root);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);

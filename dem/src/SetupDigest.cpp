@@ -67,8 +67,7 @@ std::uint64_t materials_digest(const SimulationSettings& s) {
 // energy ledger that the batch law does not cover they take the double scalar law whatever the
 // setting says, and with the ledger switched on a float run would go on in double.
 std::uint64_t models_digest(const ContactModelSettings& m, bool energy_ledger) {
-  const LawPrecision used =
-      TouchingPairs::batch_kernel_covers(m, energy_ledger) ? m.precision : LawPrecision::double_precision;
+  const LawPrecision used = TouchingPairs::precision_used(m, energy_ledger);
   Digest d;
   d.add(m.normal).add(m.damping).add(m.tangential).add(m.rolling).add(m.cohesion)
       .add(m.constant_torque.wait_collision_time).add(m.epsd.stiffness_factor).add(used);

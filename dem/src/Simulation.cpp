@@ -7,6 +7,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "dem/ContactModelRegistry.h"
+
 namespace plowshare::dem {
 
 ErrorText Simulation::check_particle(const ParticleSpec& s) const {
@@ -191,10 +193,9 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
       << " s): contacts may be unresolved";
     sim.warnings_.push_back(w.str());
   }
-  if (settings.models.precision != LawPrecision::double_precision &&
-      !TouchingPairs::batch_kernel_covers(settings.models, settings.energy_ledger))
+  if (TouchingPairs::precision_used(settings.models, settings.energy_ledger) != settings.models.precision)
     sim.warnings_.push_back(
-        std::string("law_precision ") + (settings.models.precision == LawPrecision::mixed ? "mixed" : "float") +
+        "law_precision " + std::string(law_precision_name(settings.models.precision)) +
         " has no effect with these models or the energy ledger: the sphere pairs take the "
         "double-precision scalar law");
   sim.max_radius_m_ = r_max;

@@ -351,24 +351,38 @@ PLOWSHARE_BATCH_LAW_WIDTH void batch_contact_law(double* __restrict packs, std::
 
 using BatchLaw = void (*)(double*, std::size_t, const std::uint32_t*, const PairCoefficients*, bool,
                           double, UniformSpheres);
+using SingleLaw = void (*)(const float*, double*, std::size_t, const std::uint32_t*, const PairCoefficients*,
+                           bool, double, UniformSpheres);
 
-template <RollingModel kRolling, bool kOneCoefficientSet, bool kUniformSpheres>
-BatchLaw batch_law_for(bool damped, bool mixed) {
-  namespace mp = mixed_precision;
-  if (mixed)
-    return damped ? &mp::batch_contact_law<kRolling, true, kOneCoefficientSet, kUniformSpheres>
-                  : &mp::batch_contact_law<kRolling, false, kOneCoefficientSet, kUniformSpheres>;
-  return damped ? &batch_contact_law<kRolling, true, kOneCoefficientSet, kUniformSpheres>
-                : &batch_contact_law<kRolling, false, kOneCoefficientSet, kUniformSpheres>;
+// The three laws as one family each, so that one ladder picks the instance for the run-time
+// flags: law<rolling, damped, one coefficient set, uniform spheres>.
+template <RollingModel kRolling, bool kDamped, bool kOneSet, bool kUniform>
+struct DoubleLaw {
+  static constexpr BatchLaw run = &batch_contact_law<kRolling, kDamped, kOneSet, kUniform>;
+};
+template <RollingModel kRolling, bool kDamped, bool kOneSet, bool kUniform>
+struct MixedLaw {
+  static constexpr BatchLaw run = &mixed_precision::batch_contact_law<kRolling, kDamped, kOneSet, kUniform>;
+};
+
+template <template <RollingModel, bool, bool, bool> class Law, RollingModel kRolling>
+auto law_instance(bool damped, bool one_set, bool uniform) {
+  if (damped) {
+    if (one_set) return uniform ? Law<kRolling, true, true, true>::run : Law<kRolling, true, true, false>::run;
+    return uniform ? Law<kRolling, true, false, true>::run : Law<kRolling, true, false, false>::run;
+  }
+  if (one_set) return uniform ? Law<kRolling, false, true, true>::run : Law<kRolling, false, true, false>::run;
+  return uniform ? Law<kRolling, false, false, true>::run : Law<kRolling, false, false, false>::run;
 }
 
-template <RollingModel kRolling>
-BatchLaw batch_law_for(bool damped, bool one_set, bool uniform, bool mixed) {
-  if (uniform)
-    return one_set ? batch_law_for<kRolling, true, true>(damped, mixed)
-                   : batch_law_for<kRolling, false, true>(damped, mixed);
-  return one_set ? batch_law_for<kRolling, true, false>(damped, mixed)
-                 : batch_law_for<kRolling, false, false>(damped, mixed);
+// The rolling models the batch law covers (batch_kernel_covers); any other takes none's instance,
+// as evaluate() never sends it here.
+template <template <RollingModel, bool, bool, bool> class Law>
+auto law_instance(RollingModel rolling, bool damped, bool one_set, bool uniform) {
+  if (rolling == RollingModel::constant_torque)
+    return law_instance<Law, RollingModel::constant_torque>(damped, one_set, uniform);
+  if (rolling == RollingModel::cdt) return law_instance<Law, RollingModel::cdt>(damped, one_set, uniform);
+  return law_instance<Law, RollingModel::none>(damped, one_set, uniform);
 }
 
 }  // namespace
@@ -697,20 +711,10 @@ void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistor
 }
 
 namespace {
-using SingleLaw = void (*)(const float*, double*, std::size_t, const std::uint32_t*, const PairCoefficients*,
-                           bool, double, UniformSpheres);
-template <RollingModel kRolling>
-SingleLaw single_law_for(bool damped, bool one_set, bool uniform) {
-  if (uniform)
-    return one_set ? (damped ? &sp::batch_contact_law<kRolling, true, true, true>
-                             : &sp::batch_contact_law<kRolling, false, true, true>)
-                   : (damped ? &sp::batch_contact_law<kRolling, true, false, true>
-                             : &sp::batch_contact_law<kRolling, false, false, true>);
-  return one_set ? (damped ? &sp::batch_contact_law<kRolling, true, true, false>
-                           : &sp::batch_contact_law<kRolling, false, true, false>)
-                 : (damped ? &sp::batch_contact_law<kRolling, true, false, false>
-                           : &sp::batch_contact_law<kRolling, false, false, false>);
-}
+template <RollingModel kRolling, bool kDamped, bool kOneSet, bool kUniform>
+struct FloatLaw {
+  static constexpr SingleLaw run = &sp::batch_contact_law<kRolling, kDamped, kOneSet, kUniform>;
+};
 }  // namespace
 
 void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
@@ -834,20 +838,13 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   const PairCoefficients* table = materials.particle_pair_table();
   const PairCoefficients* coefficients = one_set ? table + pair_coefficients_[0] : table;
   if (single) {
-    SingleLaw law = single_law_for<RollingModel::none>(damped, one_set, same);
-    if (models.rolling == RollingModel::constant_torque)
-      law = single_law_for<RollingModel::constant_torque>(damped, one_set, same);
-    else if (models.rolling == RollingModel::cdt)
-      law = single_law_for<RollingModel::cdt>(damped, one_set, same);
+    const SingleLaw law = law_instance<FloatLaw>(models.rolling, damped, one_set, same);
     law(float_packs_.data(), packs, pack_count, pair_coefficients_.data(), coefficients,
         models.constant_torque.wait_collision_time, dt_s, uniform);
   } else {
-    const bool mixed = models.precision == LawPrecision::mixed;
-    BatchLaw law = batch_law_for<RollingModel::none>(damped, one_set, same, mixed);
-    if (models.rolling == RollingModel::constant_torque)
-      law = batch_law_for<RollingModel::constant_torque>(damped, one_set, same, mixed);
-    else if (models.rolling == RollingModel::cdt)
-      law = batch_law_for<RollingModel::cdt>(damped, one_set, same, mixed);
+    const BatchLaw law = models.precision == LawPrecision::mixed
+                             ? law_instance<MixedLaw>(models.rolling, damped, one_set, same)
+                             : law_instance<DoubleLaw>(models.rolling, damped, one_set, same);
     law(packs, pack_count, pair_coefficients_.data(), coefficients, models.constant_torque.wait_collision_time,
         dt_s, uniform);
   }

@@ -82,13 +82,8 @@ void parse_models(const DemScenarioTable& t, DemScenario& s) {
   m.constant_torque.wait_collision_time =
       t.boolean_or("rolling_wait_collision_time", m.constant_torque.wait_collision_time);
   if (t.has("epsd_stiffness_factor")) m.epsd.stiffness_factor = t.positive("epsd_stiffness_factor");
-  if (t.has("law_precision")) {
-    const std::string precision = t.string("law_precision");
-    if (precision == "mixed") m.precision = dem::LawPrecision::mixed;
-    else if (precision == "float") m.precision = dem::LawPrecision::single;
-    else if (precision != "double")
-      t.fail("law_precision", "expected \"double\", \"mixed\" or \"float\", got \"" + precision + "\"");
-  }
+  if (t.has("law_precision"))
+    if (auto e = dem::select_law_precision(t.string("law_precision"), m.precision)) t.fail("law_precision", *e);
   if (auto e = m.validate()) t.fail_here(*e);
 }
 

@@ -115,6 +115,7 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
     for (const auto& m : clump->members) sphere_radius_m = std::max(sphere_radius_m, m.radius_m);
   }
   s.skin_m = in.fidelity.neighbour_skin_radii * sphere_radius_m;
+  s.models.precision = in.fidelity.law_precision;
   const double tip_speed = cell.shaft_speed_rad_s * cell.drum_radius_m;
   const double fall_speed = std::sqrt(2.0 * 9.81 * 2.0 * cell.drum_radius_m);
   s.max_impact_speed_m_s = std::max(tip_speed, fall_speed);

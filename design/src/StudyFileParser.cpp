@@ -7,6 +7,7 @@
 #include <set>
 
 #include "DemScenarioTable.h"
+#include "dem/ContactModelRegistry.h"
 #include "design/StudyFile.h"
 #include "geometry/GeometryError.h"
 #include "geometry/PlowshareParameterTable.h"
@@ -226,7 +227,7 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
   }
   if (auto f = top.table("fidelity")) {
     f->allow_only({"particle_radius_m", "duration_s", "revolutions_averaged", "output_interval_s",
-                   "snapshot_interval_s", "checkpoint_interval_s", "neighbour_skin_radii"});
+                   "snapshot_interval_s", "checkpoint_interval_s", "neighbour_skin_radii", "law_precision"});
     auto& fid = study.fidelity;
     fid.particle_radius_m = f->number_or("particle_radius_m", fid.particle_radius_m);
     if (!(fid.particle_radius_m >= 1e-4 && fid.particle_radius_m <= 0.02)) {
@@ -245,6 +246,9 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     fid.neighbour_skin_radii = f->number_or("neighbour_skin_radii", fid.neighbour_skin_radii);
     if (!(fid.neighbour_skin_radii > 0.0 && fid.neighbour_skin_radii <= 4.0))
       f->fail("neighbour_skin_radii", "must be in (0, 4] sphere radii");
+    if (f->has("law_precision"))
+      if (auto e = dem::select_law_precision(f->string("law_precision"), fid.law_precision))
+        f->fail("law_precision", *e);
   }
   const double ramp_s = study.cell.shaft_speed_rad_s / study.cell.shaft_acceleration_rad_s2;
   const double needed = minimum_cell_duration_s(study.cell, study.fidelity.revolutions_averaged,

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
 
+#include "dem/ContactModelRegistry.h"
 #include "design/AtomicFile.h"
 #include "design/CellRunFiles.h"
 #include "design/MeshReport.h"
@@ -123,8 +124,11 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   };
   const fs::path dir = options.output_override.empty() ? study.output_dir : options.output_override;
   out << "study " << study.name << ": " << study.designs.size() << " designs, "
-      << study.material.name << ", particle radius " << study.fidelity.particle_radius_m
-      << " m -> " << dir.string() << '\n';
+      << study.material.name << ", particle radius " << study.fidelity.particle_radius_m << " m"
+      << (study.fidelity.law_precision == dem::LawPrecision::double_precision
+              ? std::string()
+              : ", sphere pairs in " + std::string(dem::law_precision_name(study.fidelity.law_precision)))
+      << " -> " << dir.string() << '\n';
 
   // Stage 1: geometry.
   std::vector<DesignStage> stages;
@@ -202,7 +206,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
         {"output_interval_s", study.fidelity.output_interval_s},
         {"snapshot_interval_s", study.fidelity.snapshot_interval_s},
         {"checkpoint_interval_s", study.fidelity.checkpoint_interval_s},
-        {"neighbour_skin_radii", study.fidelity.neighbour_skin_radii}}},
+        {"neighbour_skin_radii", study.fidelity.neighbour_skin_radii},
+        {"law_precision", std::string(dem::law_precision_name(study.fidelity.law_precision))}}},
       {"ranking", {{"objectives", objectives}, {"sort_by", study.sort_by}}},
       {"promotion", {{"count", study.promotion.count}, {"criterion", study.promotion.criterion}}},
   };

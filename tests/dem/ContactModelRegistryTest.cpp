@@ -20,6 +20,21 @@ TEST(ContactModelRegistry, UnknownNameListsChoices) {
   EXPECT_NE(e->find("epsd"), std::string::npos);
 }
 
+TEST(ContactModelRegistry, LawPrecisionsGoByTheirInputNames) {
+  for (const LawPrecision p : {LawPrecision::double_precision, LawPrecision::mixed, LawPrecision::single}) {
+    LawPrecision read = p == LawPrecision::mixed ? LawPrecision::single : LawPrecision::mixed;
+    ASSERT_FALSE(select_law_precision(law_precision_name(p), read).has_value()) << law_precision_name(p);
+    EXPECT_EQ(read, p);
+  }
+  EXPECT_EQ(law_precision_name(LawPrecision::single), "float");
+  LawPrecision unchanged = LawPrecision::mixed;
+  const auto e = select_law_precision("half", unchanged);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_NE(e->find("\"float\""), std::string::npos) << *e;
+  EXPECT_NE(e->find("got \"half\""), std::string::npos) << *e;
+  EXPECT_EQ(unchanged, LawPrecision::mixed);
+}
+
 TEST(ContactModelRegistry, RejectsFrictionWithoutNormalModel) {
   ContactModelSettings s;
   s.normal = NormalModel::none;

@@ -27,17 +27,24 @@ std::vector<double> read_doubles(hid_t file, const char* path) {
   return v;
 }
 
-std::string read_unit(hid_t file, const char* path) {
-  const hid_t ds = H5Dopen2(file, path, H5P_DEFAULT);
-  const hid_t attr = H5Aopen(ds, "unit", H5P_DEFAULT);
+std::string read_string_attribute(hid_t file, const char* object, const char* name) {
+  const hid_t o = H5Oopen(file, object, H5P_DEFAULT);
+  if (o < 0) return "(no object)";
+  const hid_t attr = H5Aopen(o, name, H5P_DEFAULT);
+  if (attr < 0) {
+    H5Oclose(o);
+    return "(no attribute)";
+  }
   const hid_t type = H5Aget_type(attr);
   std::string s(H5Tget_size(type), '\0');
   H5Aread(attr, type, s.data());
   H5Tclose(type);
   H5Aclose(attr);
-  H5Dclose(ds);
+  H5Oclose(o);
   return s;
 }
+
+std::string read_unit(hid_t file, const char* path) { return read_string_attribute(file, path, "unit"); }
 
 TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_test";
@@ -85,6 +92,46 @@ TEST(Hdf5Output, WritesTimeSeriesSnapshotsFinalStateAndXdmf) {
   text << x.rdbuf();
   EXPECT_NE(text.str().find("run.h5:/snapshots/000002/position"), std::string::npos);
   EXPECT_NE(text.str().find("Polyvertex"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+// Not the precision asked for but the one the pairs took: the energy ledger sends them to the
+// double scalar law.
+TEST(Hdf5Output, RecordsThePrecisionTheSpherePairsWereComputedIn) {
+  const auto dir = std::filesystem::temp_directory_path() / "dem_hdf5_precision_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  const auto recorded = [&](LawPrecision asked, bool ledger) {
+    SimulationSettings s;
+    s.materials = {test::test_material()};
+    s.walls = {test::floor_plane()};
+    s.particles = {test::sphere({0, 0, 0.0015}, 1e-3), test::sphere({0.0025, 0, 0.0015}, 1e-3)};
+    s.time_step_s = 1e-5;
+    s.models.precision = asked;
+    s.energy_ledger = ledger;
+    Simulation sim = test::make_simulation(s);
+    auto out = Hdf5Output::create({path, 4});
+    if (!out.ok()) {
+      ADD_FAILURE() << out.error();
+      return std::string("(no file)");
+    }
+    auto run = RunController::create({0.001, 0.001, 0.001, 0.0, ""});
+    if (!run.ok()) {
+      ADD_FAILURE() << run.error();
+      return std::string("(no run)");
+    }
+    run.value().add_observer(out.value().get());
+    EXPECT_FALSE(run.value().run(sim).has_value());
+    out.value().reset();
+    const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    std::string value = read_string_attribute(f, "/", "sphere_pair_law_precision");
+    H5Fclose(f);
+    return value.substr(0, value.find('\0'));
+  };
+  EXPECT_EQ(recorded(LawPrecision::double_precision, false), "double");
+  EXPECT_EQ(recorded(LawPrecision::single, false), "float");
+  EXPECT_EQ(recorded(LawPrecision::mixed, false), "mixed");
+  EXPECT_EQ(recorded(LawPrecision::single, true), "double");
   std::filesystem::remove_all(dir);
 }
 

@@ -168,6 +168,14 @@ TEST(PlowshareCell, NeighbourSkinIsGivenInSphereRadii) {
   EXPECT_DOUBLE_EQ(cell.settings.skin_m, 0.5 * member_m);
 }
 
+TEST(PlowshareCell, TheLawsPrecisionReachesTheEngine) {
+  PlowshareCellInput in = coarse_input(0.01);
+  EXPECT_EQ(build_plowshare_cell(original_blade(), in).settings.models.precision,
+            dem::LawPrecision::double_precision);
+  in.fidelity.law_precision = dem::LawPrecision::single;
+  EXPECT_EQ(build_plowshare_cell(original_blade(), in).settings.models.precision, dem::LawPrecision::single);
+}
+
 TEST(PlowshareCell, NoGrainStartsInsideAThickBlade) {
   // An 80 mm cube on the rod's place: its core lies 40 mm from every face, beyond the
   // clearance, and a deep fill reaches it.

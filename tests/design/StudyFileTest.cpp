@@ -109,6 +109,16 @@ vary = { tilt_deg = [20, 30], lobe_reach_m = [0.002, 0.004, 0.006] }
   EXPECT_DOUBLE_EQ(s.designs[7].parameters.tilt_deg, 30.0);
 }
 
+TEST(StudyFile, TheSpherePairLawsPrecisionIsDoubleUnlessAsked) {
+  EXPECT_EQ(read_study_file(write_study("default.toml", kMinimal)).fidelity.law_precision,
+            plowshare::dem::LawPrecision::double_precision);
+  const StudyFile f = read_study_file(write_study("float.toml", kMinimal + "[fidelity]\nlaw_precision = \"float\"\n"));
+  EXPECT_EQ(f.fidelity.law_precision, plowshare::dem::LawPrecision::single);
+  EXPECT_EQ(read_study_file(write_study("mixed.toml", kMinimal + "[fidelity]\nlaw_precision = \"mixed\"\n"))
+                .fidelity.law_precision,
+            plowshare::dem::LawPrecision::mixed);
+}
+
 TEST(StudyFile, RefusalsNameFileLineAndKey) {
   auto msg = refusal(kMinimal + "[cell]\nbulk_fill_fraction = 0.95\n");
   EXPECT_NE(msg.find("bad.toml:6: cell.bulk_fill_fraction: must be in (0, 0.8]"), std::string::npos) << msg;
@@ -129,6 +139,9 @@ TEST(StudyFile, RefusalsNameFileLineAndKey) {
   EXPECT_NE(msg.find(":6: fidelity.checkpoint_interval_s: must be >= 0"), std::string::npos) << msg;
   msg = refusal(kMinimal + "[fidelity]\nneighbour_skin_radii = 0\n");
   EXPECT_NE(msg.find(":6: fidelity.neighbour_skin_radii: must be in (0, 4]"), std::string::npos) << msg;
+  msg = refusal(kMinimal + "[fidelity]\nlaw_precision = \"half\"\n");
+  EXPECT_NE(msg.find(":6: fidelity.law_precision: expected \"double\", \"mixed\" or \"float\", got \"half\""),
+            std::string::npos) << msg;
   msg = refusal(kMinimal + "[fidelity]\nduration_s = 2.5\n");
   EXPECT_NE(msg.find("fidelity.duration_s: too short"), std::string::npos) << msg;
   msg = refusal(kMinimal + "[[design]]\nmesh = \"nowhere.stl\"\n");

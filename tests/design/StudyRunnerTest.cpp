@@ -340,6 +340,8 @@ mesh = "paddle.stl"
 name = "v1"
 preset = "variant1"
 vary = { tilt_deg = [25, 35] }
+[fidelity]
+law_precision = "mixed"
 )";
   std::ostringstream out, err;
   StudyRunOptions designs_only;
@@ -353,6 +355,8 @@ vary = { tilt_deg = [25, 35] }
   }
   const auto j = read_json(dir / "results" / "study.json");
   EXPECT_EQ(j["material"]["name"], "corn_starch");
+  EXPECT_EQ(j["fidelity"]["law_precision"], "mixed");
+  EXPECT_NE(out.str().find(", sphere pairs in mixed -> "), std::string::npos) << out.str();
   ASSERT_EQ(j["designs"].size(), 4u);
   EXPECT_DOUBLE_EQ(j["designs"][0]["parameters"]["sweep_angle_deg"].get<double>(), 30.0);
   EXPECT_TRUE(j["designs"][1]["geometry"]["checks"]["valid_solid"].get<bool>());

@@ -29,4 +29,8 @@ ErrorText select_contact_model(ContactSlot slot, std::string_view name,
                                ContactModelSettings& settings);
 std::string_view contact_model_name(ContactSlot slot, const ContactModelSettings& settings);
 
+// The law's precision by its input keyword: "double", "mixed" or "float" (LawPrecision).
+ErrorText select_law_precision(std::string_view name, LawPrecision& precision);
+std::string_view law_precision_name(LawPrecision precision);
+
 }  // namespace plowshare::dem

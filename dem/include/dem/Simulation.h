@@ -70,6 +70,11 @@ class Simulation {
   void set_threads(int threads);
   const TimeStepAdvice& time_step_advice() const { return advice_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  // The arithmetic the sphere pairs are computed in (double where the batch law does not cover
+  // the models or the energy ledger is on, whatever settings().models.precision asks).
+  LawPrecision sphere_pair_precision() const {
+    return TouchingPairs::precision_used(settings_.models, settings_.energy_ledger);
+  }
 
   const ParticleStore& particles() const { return particles_; }
   const BodyStore& bodies() const { return bodies_; }

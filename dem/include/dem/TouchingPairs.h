@@ -52,6 +52,11 @@ class alignas(64) TouchingPairs {
                 bool ledger, UniformSpheres uniform = {});
   // True when `evaluate` takes the batch kernel for these settings.
   static bool batch_kernel_covers(const ContactModelSettings& models, bool ledger);
+  // The precision the sphere pairs are computed in, not the one asked for: pairs the batch
+  // kernel does not cover take the double scalar law whatever the setting says.
+  static LawPrecision precision_used(const ContactModelSettings& models, bool ledger) {
+    return batch_kernel_covers(models, ledger) ? models.precision : LawPrecision::double_precision;
+  }
 
   // The touching pairs are in list order: those of row i are the run with first(c) == i.
   std::uint32_t first(std::size_t c) const { return first_[c]; }

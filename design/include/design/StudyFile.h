@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "dem/ContactModelSettings.h"
 #include "design/ParetoRanking.h"
 #include "design/PowderMaterial.h"
 #include "geometry/PlowshareParameters.h"
@@ -60,6 +61,10 @@ struct FidelitySettings {
   // was rebuilt every 8.5 steps in the cell at 5 mm; one radius ran the cell 1.10x faster,
   // 1.25 the same, 1.5 slower, 0.35 slower still.
   double neighbour_skin_radii = 1.0;
+  // The sphere-pair law's arithmetic (ContactModelSettings.h): double by default, as every
+  // figure of the README; "float" is for screening (1.2x faster in the box bench, validated
+  // against the double law and theory in tests/dem).
+  dem::LawPrecision law_precision = dem::LawPrecision::double_precision;
 };
 
 struct PromotionSettings {
