@@ -63,9 +63,8 @@ std::uint64_t materials_digest(const SimulationSettings& s) {
   return d.value();
 }
 
-// The precision the sphere pairs are computed in, not the one asked for: with models or an
-// energy ledger that the batch law does not cover they take the double scalar law whatever the
-// setting says, and with the ledger switched on a float run would go on in double.
+// The precision the pairs are computed in (TouchingPairs::precision_used), not the one asked
+// for: a float run continued with the energy ledger on would go on in double.
 std::uint64_t models_digest(const ContactModelSettings& m, bool energy_ledger) {
   const LawPrecision used = TouchingPairs::precision_used(m, energy_ledger);
   Digest d;

@@ -364,6 +364,10 @@ template <RollingModel kRolling, bool kDamped, bool kOneSet, bool kUniform>
 struct MixedLaw {
   static constexpr BatchLaw run = &mixed_precision::batch_contact_law<kRolling, kDamped, kOneSet, kUniform>;
 };
+template <RollingModel kRolling, bool kDamped, bool kOneSet, bool kUniform>
+struct FloatLaw {
+  static constexpr SingleLaw run = &single_precision::batch_contact_law<kRolling, kDamped, kOneSet, kUniform>;
+};
 
 template <template <RollingModel, bool, bool, bool> class Law, RollingModel kRolling>
 auto law_instance(bool damped, bool one_set, bool uniform) {
@@ -709,13 +713,6 @@ void TouchingPairs::fill_float_packs(const ParticleStore& p, const ContactHistor
     for (std::size_t f = kTx; f <= kAge; ++f) lane(packs, c, f) = lane(packs, count - 1, f);
   }
 }
-
-namespace {
-template <RollingModel kRolling, bool kDamped, bool kOneSet, bool kUniform>
-struct FloatLaw {
-  static constexpr SingleLaw run = &sp::batch_contact_law<kRolling, kDamped, kOneSet, kUniform>;
-};
-}  // namespace
 
 void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& materials,
                                    const ContactModelSettings& models, ContactHistoryStore& history,

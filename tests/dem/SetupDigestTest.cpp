@@ -119,6 +119,14 @@ SimulationSettings small_bed() {
   return s;
 }
 
+// What reading the checkpoint at `path` into the small bed with another time step says.
+ErrorText refusal_with_another_time_step(const std::filesystem::path& path) {
+  SimulationSettings other_step = small_bed();
+  other_step.time_step_s = 2e-5;
+  Simulation stepped = test::make_simulation(other_step);
+  return read_checkpoint(path.string(), stepped);
+}
+
 TEST(SetupDigest, ACheckpointRefusesAnotherSetUpAndNamesWhatDiffers) {
   const auto path = std::filesystem::temp_directory_path() / "dem_setup_digest.checkpoint";
   Simulation sim = test::make_simulation(small_bed());
@@ -135,10 +143,7 @@ TEST(SetupDigest, ACheckpointRefusesAnotherSetUpAndNamesWhatDiffers) {
   EXPECT_NE(refused->find("the materials or pair coefficients and the contact models differ"), std::string::npos)
       << *refused;
 
-  SimulationSettings other_step = small_bed();
-  other_step.time_step_s = 2e-5;
-  Simulation stepped = test::make_simulation(other_step);
-  const auto refused_step = read_checkpoint(path.string(), stepped);
+  const auto refused_step = refusal_with_another_time_step(path);
   ASSERT_TRUE(refused_step.has_value());
   EXPECT_NE(refused_step->find("the time step, gravity or start time differ"), std::string::npos) << *refused_step;
 
@@ -175,10 +180,7 @@ TEST(SetupDigest, AVersionTwoCheckpointIsStillRead) {
   EXPECT_EQ(old.step_count(), 20u);
   EXPECT_EQ(old.particles().size(), sim.particles().size());
   // Its own checks still hold: another time step is refused.
-  SimulationSettings other_step = small_bed();
-  other_step.time_step_s = 2e-5;
-  Simulation stepped = test::make_simulation(other_step);
-  const auto refused = read_checkpoint(path.string(), stepped);
+  const auto refused = refusal_with_another_time_step(path);
   ASSERT_TRUE(refused.has_value());
   EXPECT_NE(refused->find("time step differ"), std::string::npos) << *refused;
   std::filesystem::remove(path);

@@ -62,8 +62,8 @@ struct FidelitySettings {
   // 1.25 the same, 1.5 slower, 0.35 slower still.
   double neighbour_skin_radii = 1.0;
   // The sphere-pair law's arithmetic (ContactModelSettings.h): double by default, as every
-  // figure of the README; "float" is for screening (1.2x faster in the box bench, validated
-  // against the double law and theory in tests/dem).
+  // figure of the README. Float is validated against the double law and theory (tests/dem) and
+  // runs the box bench 1.2x faster, but the cell only 1.03x: the law is a small part of its step.
   dem::LawPrecision law_precision = dem::LawPrecision::double_precision;
 };
 
