@@ -84,4 +84,12 @@ std::size_t MeshWallGeometry::sphere_contacts(const Vec3& centre, double radius,
   return filter_mesh_contacts(topology_, out.first(n), 1e-9 * radius);
 }
 
+bool MeshWallGeometry::within_reach(const Vec3& centre, double radius) const {
+  return grid_.any_of(centre, radius, [&](std::uint32_t t) {
+    const auto& f = triangles_[t];
+    const TrianglePoint q = closest_point_on_triangle(centre, vertices_[f[0]], vertices_[f[1]], vertices_[f[2]]);
+    return norm(centre - q.point) <= radius;
+  });
+}
+
 }  // namespace plowshare::dem

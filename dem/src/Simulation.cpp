@@ -332,6 +332,10 @@ void Simulation::rebuild() {
   reference_position_ = particles_.position;
   find_face_candidates();
   find_uniform_spheres();
+  if (!meshes_.empty()) {
+    update_mesh_kinematics(time_s());
+    screen_all_meshes();
+  }
 
   partition_threads();
   const auto& rows = neighbors_.row_start();
@@ -364,7 +368,8 @@ void Simulation::rebuild() {
 // layers in the first range, which an even split of pairs left to one thread. A sphere within
 // a mesh's bounding sphere costs a grid query and the closest-point tests (160 ns: the best of
 // 80, 160, 300 and 500 in the plowshare cell at 5 mm, where the blade's spheres all fell in one
-// thread's range). The estimate depends only on the state at the rebuild, so runs and restarts
+// thread's range); only those the mesh screen leaves in reach count, as the others skip the
+// search. The estimate depends only on the state at the rebuild, so runs and restarts
 // stay reproducible.
 void Simulation::partition_threads() {
   constexpr double kParticleCost = 10.0;
@@ -399,7 +404,8 @@ void Simulation::partition_threads() {
     const std::uint32_t faces = check_all_faces_ ? std::uint32_t(faces_.size())
                                                  : std::popcount(face_candidates_[i] | moving_face_bits_);
     std::uint32_t near_meshes = 0;
-    for (std::size_t m = 0; m < n_meshes; ++m) near_meshes += may_touch_mesh(m, p.position[i], p.radius[i]) ? 1 : 0;
+    for (std::size_t m = 0; m < n_meshes; ++m)
+      near_meshes += (m >= kScreenedMeshes || (mesh_near_[i] >> m & 1)) && may_touch_mesh(m, p.position[i], p.radius[i]) ? 1 : 0;
     work_before_[i + 1] = kParticleCost + kListPairCost * double(rows[i + 1] - rows[i]) +
                           kTouchingPairCost * double(touching) + kFaceCandidateCost * double(faces) +
                           kMeshCandidateCost * double(near_meshes);

@@ -151,7 +151,10 @@ void Simulation::evaluate_meshes(std::size_t i, int tid, Vec3& f, Vec3& t, Vec3*
   auto& candidates = mesh_scratch_[tid].candidates;
   auto& contributions = mesh_scratch_[tid].contributions;
   const std::size_t normal_stride = thread_stride<Vec3>(meshes_.size());  // as compute_forces
+  // A contact in flight keeps every mesh searched (the screen would not clear its bit anyway).
+  const std::uint8_t near = !mesh_screen_used() || in_use != 0 ? std::uint8_t(0xFF) : mesh_near_[i];
   for (std::size_t m = 0; m < meshes_.size(); ++m) {
+    if (m < kScreenedMeshes && !(near >> m & 1)) continue;
     if (!may_touch_mesh(m, x, r)) continue;
     const MeshWallSettings& ms = settings_.meshes[m];
     const bool moving = mesh_moving_[m];
@@ -285,6 +288,8 @@ void Simulation::compute_forces(double history_dt_s) {
   }
   const std::size_t n_meshes = meshes_.size();
   update_mesh_kinematics(t_now);
+  if (n_meshes > 0) screen_shifted_meshes();
+  const bool mesh_screen = mesh_screen_used();
   const int t_count = active_threads_;
   if (n_meshes > 0) {
     mesh_scratch_.resize(std::size_t(t_count));
@@ -353,11 +358,14 @@ void Simulation::compute_forces(double history_dt_s) {
           // Most spheres are out of every face's reach: the test here spares them the call and
           // the addition of a zero (which cannot change a sum that started at +0).
           const bool walls = walls_in_reach(i);
-          if (!walls && n_meshes == 0) continue;
+          // A sphere the screen left out of every mesh's reach, with no mesh contact in flight.
+          const bool meshes =
+              n_meshes > 0 && (!mesh_screen || (mesh_near_[i] | p.mesh_slot_mask[i]) != 0);
+          if (!walls && !meshes) continue;
           Vec3 fi{};
           Vec3 ti{};
           if (walls) evaluate_walls(i, fi, ti, wf, wt, wc, overflow, ledger);
-          if (n_meshes > 0) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
+          if (meshes) evaluate_meshes(i, tid, fi, ti, mf, mt, mft, mc, mesh_overflow, ledger);
           p.force[i] += fi;
           p.torque[i] += ti;
         }

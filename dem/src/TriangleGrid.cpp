@@ -67,24 +67,16 @@ void TriangleGrid::query(const Vec3& centre, double radius, std::vector<std::uin
   std::array<long, 3> a, b;
   const Vec3 r{radius, radius, radius};
   if (!cell_range(centre - r, centre + r, a, b)) return;
-  // A centre farther than the reach from a triangle's box along one axis is farther than the
-  // reach from the triangle: most triangles of the cells around a sphere are, and they are left
-  // out before the sort and the closest-point test. The margin (1e-9 of the reach and 1e-12 of
-  // the coordinates, whose size sets the rounding) keeps every triangle an exact distance test
-  // could let through despite its rounding, so the contacts found are the same to the bit.
-  const double reach = radius * (1.0 + 1e-9) +
-                       1e-12 * (std::fabs(centre.x) + std::fabs(centre.y) + std::fabs(centre.z));
+  // Most triangles of the cells around a sphere are out of reach (box_within), and they are
+  // left out before the sort and the closest-point test.
+  const double reach = reach_m(centre, radius);
   for (long i = a[0]; i <= b[0]; ++i)
     for (long j = a[1]; j <= b[1]; ++j)
       for (long k = a[2]; k <= b[2]; ++k) {
         const std::size_t c = std::size_t((i * dims_[1] + j) * dims_[2] + k);
         for (std::uint32_t q = cells_begin_[c]; q < cells_begin_[c + 1]; ++q) {
           const std::uint32_t tri = cell_triangles_[q];
-          const auto& [lo, hi] = triangle_box_[tri];
-          if (centre.x < lo.x - reach || centre.x > hi.x + reach || centre.y < lo.y - reach ||
-              centre.y > hi.y + reach || centre.z < lo.z - reach || centre.z > hi.z + reach)
-            continue;
-          out.push_back(tri);
+          if (box_within(tri, centre, reach)) out.push_back(tri);
         }
       }
   std::sort(out.begin(), out.end());

@@ -207,7 +207,8 @@ SimulationSettings paddle_in_a_box(const Material& mat) {
 // outruns the blade and would knock the next one away), on three radii and at angles 0.3 .. 2.7
 // rad; returns how many it never touched. The search looks particles up in the blade's frame
 // every step, so a sphere is missed only if the blade moves more than its half thickness plus
-// a radius in one step.
+// a radius in one step; the mesh screen is redone before the blade has moved a skin (without
+// those screens the blade missed 27 of the 27 spheres).
 int spheres_the_blade_missed(double dt_s) {
   const double r = 1e-3, omega = 157.08;  // 1500 rpm: the outer radius passes at 7.9 m/s
   int missed = 0;
@@ -382,6 +383,70 @@ TEST(MeshWallSimulationThreaded, MeshSlotMaskFollowsTheSlotsAndARestartContinues
   const auto b = test::by_id(restarted.particles(), restarted.particles().omega);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
   std::filesystem::remove(path);
+}
+
+// The mesh screen takes out of the search the spheres farther than two skins from the mesh; it
+// must keep every contact the full search finds: the same bits with it and without, on two
+// threads, for a paddle that turns about an axis off its centre (so that its bounding ball
+// moves) and for one that slides, then turns. The paddle moves faster than the spheres, so
+// most screens are those its own shift asks for between neighbour rebuilds.
+TEST(MeshWallSimulationThreaded, MeshScreenKeepsEveryContactTheFullSearchFinds) {
+  auto settings = [](bool screen, bool slide_then_turn) {
+    SimulationSettings s = paddle_in_a_box(test_material(0.5, 0.5, 0.2, 1e7));
+    s.models.rolling = RollingModel::cdt;
+    s.threads = 2;
+    s.min_particles_per_thread = 1;
+    s.screen_mesh_spheres = screen;
+    if (slide_then_turn) {
+      MotionPhase slide;
+      slide.kind = MotionPhase::Kind::translation;
+      slide.direction = {1, 0, 0};
+      slide.final_speed = 0.5;
+      slide.end_time_s = 0.01;  // 5 mm along x, into the lattice
+      MotionPhase turn;
+      turn.kind = MotionPhase::Kind::rotation;
+      turn.axis_point_m = {0.005, 0, 0};
+      turn.direction = {0, 1, 0};
+      turn.start_time_s = 0.01;
+      turn.ramp_time_s = 0.002;
+      turn.final_speed = 40.0;
+      s.meshes[0].rotation.reset();
+      s.meshes[0].motion = {slide, turn};
+    } else {
+      s.meshes[0].rotation->origin_m = {0.003, 0, 0};
+    }
+    return s;
+  };
+  for (const bool slide_then_turn : {false, true}) {
+    SCOPED_TRACE(slide_then_turn ? "slides, then turns" : "turns off its centre");
+    Simulation screened = test::make_simulation(settings(true, slide_then_turn));
+    Simulation searched = test::make_simulation(settings(false, slide_then_turn));
+    std::size_t touches = 0, load_mismatches = 0, fewest_near = screened.particles().size(), most_near = 0;
+    for (int k = 0; k < 25000; ++k) {
+      screened.step();
+      searched.step();
+      touches += screened.mesh_loads()[0].contacts;
+      load_mismatches += screened.mesh_loads()[0].torque_nm == searched.mesh_loads()[0].torque_nm &&
+                                 screened.mesh_loads()[0].force_n == searched.mesh_loads()[0].force_n
+                             ? 0
+                             : 1;
+      fewest_near = std::min(fewest_near, screened.spheres_near_meshes());
+      most_near = std::max(most_near, screened.spheres_near_meshes());
+    }
+    ASSERT_GT(touches, 1000u);  // the paddle did hit the bed
+    EXPECT_EQ(load_mismatches, 0u);
+    using Field = std::vector<Vec3> ParticleStore::*;
+    for (const Field field : {Field(&ParticleStore::position), Field(&ParticleStore::velocity), Field(&ParticleStore::omega)}) {
+      const auto a = test::by_id(screened.particles(), screened.particles().*field);
+      const auto b = test::by_id(searched.particles(), searched.particles().*field);
+      EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
+    }
+    // Screens asked for by the paddle's shift, and spheres left out of the search.
+    EXPECT_GT(screened.mesh_screens(), screened.neighbour_rebuilds() + 5);
+    EXPECT_LT(fewest_near, screened.particles().size() / 2);
+    RecordProperty(slide_then_turn ? "screens_slide_then_turn" : "screens_turn", int(screened.mesh_screens()));
+    RecordProperty(slide_then_turn ? "rebuilds_slide_then_turn" : "rebuilds_turn", int(screened.neighbour_rebuilds()));
+  }
 }
 
 TEST(MeshWallSimulation, TwoMeshContactsStartingInOneStepTakeTwoSlots) {

@@ -54,6 +54,11 @@ class MeshWallGeometry {
                               std::span<MeshContactCandidate> out,
                               std::vector<std::uint32_t>& scratch) const;
 
+  // Whether some triangle lies within radius_m of a centre given in the rest frame (closest
+  // points, as sphere_contacts measures them). A sphere for which this is false at radius r + a
+  // cannot touch the mesh while its centre stays within a of that point in the rest frame.
+  bool within_reach(const Vec3& centre_rest, double radius_m) const;
+
   // A ball in the rest frame that holds every triangle: a sphere farther than its radius plus
   // the sphere's from its centre cannot touch the mesh.
   const Vec3& bounding_centre_m() const { return bounding_centre_m_; }

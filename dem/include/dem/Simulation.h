@@ -122,6 +122,10 @@ class Simulation {
   std::size_t particle_contacts() const { return particle_contacts_; }
   std::size_t wall_contacts() const { return wall_contacts_; }
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
+  // Screens of the meshes (Simulation::screen_mesh): one per mesh at each rebuild, more when a
+  // mesh moves on by a skin between rebuilds; and the spheres the last screens left in reach.
+  std::uint64_t mesh_screens() const { return mesh_screens_; }
+  std::size_t spheres_near_meshes() const;
   // First particle of each thread's range, then the particle count (set at each rebuild).
   const std::vector<std::uint32_t>& thread_range_begin() const { return range_begin_; }
   // True when the neighbour list was rebuilt during the last step, from the positions the
@@ -235,6 +239,31 @@ class Simulation {
     const double reach = meshes_[m].bounding_radius_m() + radius_m;
     return norm2(x - mesh_bounding_centre_world_[m]) <= reach * reach;
   }
+  // The mesh screen. Bit m of mesh_near_[i] (m < kScreenedMeshes) is clear when sphere i was,
+  // at mesh m's last screen, farther than its radius plus two skins from every triangle, in the
+  // rest frame. Until the next rebuild the sphere moves less than a skin from where it was then
+  // (half a skin each side of its reference position); the mesh is screened again before a point
+  // near it can have moved a skin in its rest frame (mesh_shift_bound_m). So a clear bit means
+  // no triangle within reach, and the search would find none.
+  static constexpr std::size_t kScreenedMeshes = 8;
+  struct MeshScreenPose {
+    Rotation rotation;
+    Vec3 rest_centre, world_centre;
+    bool valid = false;
+  };
+  std::vector<MeshScreenPose> mesh_screen_pose_;
+  std::vector<std::uint8_t> mesh_near_;
+  std::uint64_t mesh_screens_ = 0;
+  // The screens run whatever the setting (the threads' ranges weigh the spheres they leave in
+  // reach, so the ranges and the sums' order do not depend on it); the force loop reads them
+  // only when the setting is on.
+  bool mesh_screen_used() const {
+    return settings_.screen_mesh_spheres && meshes_.size() <= kScreenedMeshes;
+  }
+  void screen_all_meshes();
+  void screen_shifted_meshes();
+  void screen_mesh(std::size_t m);
+  double mesh_shift_bound_m(std::size_t m) const;
   void update_mesh_kinematics(double t_s);
   void advance_mesh_motions(double t_s, double dt_s);
   std::vector<Vec3> mesh_reference_;

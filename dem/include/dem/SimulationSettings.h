@@ -39,6 +39,10 @@ struct SimulationSettings {
   double start_time_s = 0.0;
   // Keep Simulation::energy_ledger(): a few more operations per contact.
   bool energy_ledger = false;
+  // Skip the mesh search for spheres that a screen found out of a mesh's reach (at each
+  // neighbour rebuild, and again whenever a moving mesh has shifted by a skin since). The
+  // results are the same bits either way; false only to check that.
+  bool screen_mesh_spheres = true;
 };
 
 }  // namespace plowshare::dem
