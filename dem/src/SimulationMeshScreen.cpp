@@ -16,6 +16,10 @@ std::size_t Simulation::spheres_near_meshes() const {
 }
 
 void Simulation::screen_all_meshes() {
+  // The largest radius now, for the shift bound's lever: set-up code may have grown a radius
+  // through mutable_particles() (which asks for this rebuild) without raising max_radius_m_.
+  screen_max_radius_m_ = 0.0;
+  for (const double r : particles_.radius) screen_max_radius_m_ = std::max(screen_max_radius_m_, r);
   mesh_near_.assign(particles_.size(), 0);
   mesh_screen_pose_.assign(meshes_.size(), {});
   if (meshes_.size() > kScreenedMeshes) {
@@ -27,7 +31,7 @@ void Simulation::screen_all_meshes() {
 
 void Simulation::screen_shifted_meshes() {
   if (meshes_.size() > kScreenedMeshes) return;
-  if (mesh_near_.size() != particles_.size()) {
+  if (mesh_near_.size() != particles_.size() || mesh_screen_pose_.size() != meshes_.size()) {
     // Every change of the particles asks for a rebuild, which screens; this is a safety net.
     screen_all_meshes();
     return;
@@ -53,7 +57,7 @@ double Simulation::mesh_shift_bound_m(std::size_t m) const {
   const double rest_shift = norm(mesh_rest_centre_[m] - then.rest_centre);
   const MeshWallGeometry& mesh = meshes_[m];
   const double lever = norm(mesh.bounding_centre_m() - mesh_rest_centre_[m]) + rest_shift +
-                       mesh.bounding_radius_m() + max_radius_m_ + skin_m_ + world_shift;
+                       mesh.bounding_radius_m() + screen_max_radius_m_ + skin_m_ + world_shift;
   return rest_shift + world_shift + rotation_change * lever;
 }
 

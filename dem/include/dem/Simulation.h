@@ -254,6 +254,7 @@ class Simulation {
   std::vector<MeshScreenPose> mesh_screen_pose_;
   std::vector<std::uint8_t> mesh_near_;
   std::uint64_t mesh_screens_ = 0;
+  double screen_max_radius_m_ = 0.0;  // the largest radius at the last rebuild's screens
   // The screens run whatever the setting (the threads' ranges weigh the spheres they leave in
   // reach, so the ranges and the sums' order do not depend on it); the force loop reads them
   // only when the setting is on.
