@@ -20,12 +20,11 @@ void Simulation::screen_all_meshes() {
   // through mutable_particles() (which asks for this rebuild) without raising max_radius_m_.
   screen_max_radius_m_ = 0.0;
   for (const double r : particles_.radius) screen_max_radius_m_ = std::max(screen_max_radius_m_, r);
-  mesh_near_.assign(particles_.size(), 0);
   mesh_screen_pose_.assign(meshes_.size(), {});
-  if (meshes_.size() > kScreenedMeshes) {
-    mesh_near_.assign(particles_.size(), 0xFF);  // every sphere searched, as without the screen
-    return;
-  }
+  // With more meshes than bits every sphere is searched, as without the screen.
+  const bool screened = meshes_.size() <= kScreenedMeshes;
+  mesh_near_.assign(particles_.size(), screened ? 0 : 0xFF);
+  if (!screened) return;
   for (std::size_t m = 0; m < meshes_.size(); ++m) screen_mesh(m);
 }
 

@@ -64,21 +64,12 @@ bool TriangleGrid::cell_range(const Vec3& lo, const Vec3& hi, std::array<long, 3
 
 void TriangleGrid::query(const Vec3& centre, double radius, std::vector<std::uint32_t>& out) const {
   out.clear();
-  std::array<long, 3> a, b;
-  const Vec3 r{radius, radius, radius};
-  if (!cell_range(centre - r, centre + r, a, b)) return;
   // Most triangles of the cells around a sphere are out of reach (box_within), and they are
   // left out before the sort and the closest-point test.
-  const double reach = reach_m(centre, radius);
-  for (long i = a[0]; i <= b[0]; ++i)
-    for (long j = a[1]; j <= b[1]; ++j)
-      for (long k = a[2]; k <= b[2]; ++k) {
-        const std::size_t c = std::size_t((i * dims_[1] + j) * dims_[2] + k);
-        for (std::uint32_t q = cells_begin_[c]; q < cells_begin_[c + 1]; ++q) {
-          const std::uint32_t tri = cell_triangles_[q];
-          if (box_within(tri, centre, reach)) out.push_back(tri);
-        }
-      }
+  visit_in_reach(centre, radius, [&](std::uint32_t tri) {
+    out.push_back(tri);
+    return false;
+  });
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }

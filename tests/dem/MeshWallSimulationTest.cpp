@@ -421,7 +421,7 @@ TEST(MeshWallSimulationThreaded, MeshScreenKeepsEveryContactTheFullSearchFinds) 
     SCOPED_TRACE(slide_then_turn ? "slides, then turns" : "turns off its centre");
     Simulation screened = test::make_simulation(settings(true, slide_then_turn));
     Simulation searched = test::make_simulation(settings(false, slide_then_turn));
-    std::size_t touches = 0, load_mismatches = 0, fewest_near = screened.particles().size(), most_near = 0;
+    std::size_t touches = 0, load_mismatches = 0;
     for (int k = 0; k < 25000; ++k) {
       screened.step();
       searched.step();
@@ -430,8 +430,6 @@ TEST(MeshWallSimulationThreaded, MeshScreenKeepsEveryContactTheFullSearchFinds) 
                                  screened.mesh_loads()[0].force_n == searched.mesh_loads()[0].force_n
                              ? 0
                              : 1;
-      fewest_near = std::min(fewest_near, screened.spheres_near_meshes());
-      most_near = std::max(most_near, screened.spheres_near_meshes());
     }
     ASSERT_GT(touches, 1000u);  // the paddle did hit the bed
     EXPECT_EQ(load_mismatches, 0u);
@@ -441,9 +439,21 @@ TEST(MeshWallSimulationThreaded, MeshScreenKeepsEveryContactTheFullSearchFinds) 
       const auto b = test::by_id(searched.particles(), searched.particles().*field);
       EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
     }
-    // Screens asked for by the paddle's shift, and spheres left out of the search.
+    // Screens asked for by the paddle's shift, and spheres of the paddle's bounding ball (its
+    // centre carried by the motion; half-diagonal 23.4 mm) left out of the search.
     EXPECT_GT(screened.mesh_screens(), screened.neighbour_rebuilds() + 5);
-    EXPECT_LT(fewest_near, screened.particles().size() / 2);
+    const Vec3 origin{0.003, 0, 0};
+    const Vec3 ball_centre = slide_then_turn
+                                 ? screened.mesh_motion(0)->pose().apply({0, 0, 0})
+                                 : origin + Rotation::about({0, 1, 0}, screened.mesh_angle_rad(0)).apply(-1.0 * origin);
+    const double ball_radius = norm(Vec3{0.02, 0.012, 0.002});
+    std::size_t in_ball = 0;
+    for (const Vec3& x : screened.particles().position)
+      in_ball += norm(x - ball_centre) <= ball_radius + kR ? 1 : 0;
+    EXPECT_GT(screened.spheres_near_meshes(), 0u);
+    EXPECT_LT(2 * screened.spheres_near_meshes(), in_ball);
+    RecordProperty(slide_then_turn ? "in_ball_slide_then_turn" : "in_ball_turn", int(in_ball));
+    RecordProperty(slide_then_turn ? "near_slide_then_turn" : "near_turn", int(screened.spheres_near_meshes()));
     RecordProperty(slide_then_turn ? "screens_slide_then_turn" : "screens_turn", int(screened.mesh_screens()));
     RecordProperty(slide_then_turn ? "rebuilds_slide_then_turn" : "rebuilds_turn", int(screened.neighbour_rebuilds()));
   }

@@ -28,20 +28,7 @@ class TriangleGrid {
   // offered twice; no order): stops at the first, with no sort and no list.
   template <class Accept>
   bool any_of(const Vec3& centre, double radius_m, Accept&& accept) const {
-    std::array<long, 3> a, b;
-    const Vec3 r{radius_m, radius_m, radius_m};
-    if (!cell_range(centre - r, centre + r, a, b)) return false;
-    const double reach = reach_m(centre, radius_m);
-    for (long i = a[0]; i <= b[0]; ++i)
-      for (long j = a[1]; j <= b[1]; ++j)
-        for (long k = a[2]; k <= b[2]; ++k) {
-          const std::size_t c = std::size_t((i * dims_[1] + j) * dims_[2] + k);
-          for (std::uint32_t q = cells_begin_[c]; q < cells_begin_[c + 1]; ++q) {
-            const std::uint32_t tri = cell_triangles_[q];
-            if (box_within(tri, centre, reach) && accept(tri)) return true;
-          }
-        }
-    return false;
+    return visit_in_reach(centre, radius_m, accept);
   }
   std::size_t cell_count() const { return cells_begin_.empty() ? 0 : cells_begin_.size() - 1; }
 
@@ -53,6 +40,25 @@ class TriangleGrid {
   // despite its rounding, so the contacts found are the same to the bit.
   static double reach_m(const Vec3& centre, double radius_m) {
     return radius_m * (1.0 + 1e-9) + 1e-12 * (std::fabs(centre.x) + std::fabs(centre.y) + std::fabs(centre.z));
+  }
+  // Offers visit(triangle) every triangle whose box is within reach, in the cells around the
+  // centre (a triangle spanning several cells more than once); stops when visit returns true.
+  template <class Visit>
+  bool visit_in_reach(const Vec3& centre, double radius_m, Visit&& visit) const {
+    std::array<long, 3> a, b;
+    const Vec3 r{radius_m, radius_m, radius_m};
+    if (!cell_range(centre - r, centre + r, a, b)) return false;
+    const double reach = reach_m(centre, radius_m);
+    for (long i = a[0]; i <= b[0]; ++i)
+      for (long j = a[1]; j <= b[1]; ++j)
+        for (long k = a[2]; k <= b[2]; ++k) {
+          const std::size_t c = std::size_t((i * dims_[1] + j) * dims_[2] + k);
+          for (std::uint32_t q = cells_begin_[c]; q < cells_begin_[c + 1]; ++q) {
+            const std::uint32_t tri = cell_triangles_[q];
+            if (box_within(tri, centre, reach) && visit(tri)) return true;
+          }
+        }
+    return false;
   }
   bool box_within(std::uint32_t tri, const Vec3& centre, double reach_m) const {
     const auto& [lo, hi] = triangle_box_[tri];
