@@ -14,6 +14,7 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   order.resize(n);
   row_start_.assign(n + 1, 0);
   partner_.clear();
+  max_radius_m_ = 0.0;
   if (n == 0) return;
 
   // Minima and maxima are exact in any order: the threads cannot change the grid.
@@ -35,6 +36,7 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   }
   const Vec3 lo{lo_x, lo_y, lo_z};
   const Vec3 hi{hi_x, hi_y, hi_z};
+  max_radius_m_ = r_max;
   double h = 2.0 * r_max + skin_m;
   // Scattered particles would need a huge grid: coarsen until the grid is at most ~4 cells
   // per particle (correct, only slower).

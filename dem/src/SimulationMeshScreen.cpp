@@ -16,10 +16,6 @@ std::size_t Simulation::spheres_near_meshes() const {
 }
 
 void Simulation::screen_all_meshes() {
-  // The largest radius now, for the shift bound's lever: set-up code may have grown a radius
-  // through mutable_particles() (which asks for this rebuild) without raising max_radius_m_.
-  screen_max_radius_m_ = 0.0;
-  for (const double r : particles_.radius) screen_max_radius_m_ = std::max(screen_max_radius_m_, r);
   mesh_screen_pose_.assign(meshes_.size(), {});
   // With more meshes than bits every sphere is searched, as without the screen.
   const bool screened = meshes_.size() <= kScreenedMeshes;
@@ -55,8 +51,10 @@ double Simulation::mesh_shift_bound_m(std::size_t m) const {
   const double world_shift = norm(mesh_world_centre_[m] - then.world_centre);
   const double rest_shift = norm(mesh_rest_centre_[m] - then.rest_centre);
   const MeshWallGeometry& mesh = meshes_[m];
+  // The largest radius of the last rebuild, which every change of the particles asks for:
+  // set-up code may grow a radius through mutable_particles() without raising max_radius_m_.
   const double lever = norm(mesh.bounding_centre_m() - mesh_rest_centre_[m]) + rest_shift +
-                       mesh.bounding_radius_m() + screen_max_radius_m_ + skin_m_ + world_shift;
+                       mesh.bounding_radius_m() + neighbors_.max_radius_m() + skin_m_ + world_shift;
   return rest_shift + world_shift + rotation_change * lever;
 }
 
@@ -70,8 +68,6 @@ void Simulation::screen_mesh(std::size_t m) {
   // A skin for the sphere and one for the mesh; the millionth covers the roundings of the
   // frame change and of the shift bound, which are some 1e-16 of the coordinates.
   const double margin = 2.0 * skin_m_ * (1.0 + 1e-6);
-  const Vec3 ball = mesh_bounding_centre_world_[m];
-  const double ball_radius = meshes_[m].bounding_radius_m();
   const MeshWallGeometry& mesh = meshes_[m];
   const std::uint8_t bit = std::uint8_t(1u << m);
   const long long n = (long long)p.size();
@@ -81,8 +77,7 @@ void Simulation::screen_mesh(std::size_t m) {
     const Vec3 x = p.position[i];
     const double reach = p.radius[i] + margin;
     bool near = false;
-    const double ball_reach = ball_radius + reach;
-    if (norm2(x - ball) <= ball_reach * ball_reach) {
+    if (may_touch_mesh(m, x, reach)) {
       const Vec3 x_rest = moving ? rest_centre + rotation.apply_inverse(x - world_centre) : x;
       near = mesh.within_reach(x_rest, reach);
     }

@@ -439,17 +439,12 @@ TEST(MeshWallSimulationThreaded, MeshScreenKeepsEveryContactTheFullSearchFinds) 
       const auto b = test::by_id(searched.particles(), searched.particles().*field);
       EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
     }
-    // Screens asked for by the paddle's shift, and spheres of the paddle's bounding ball (its
-    // centre carried by the motion; half-diagonal 23.4 mm) left out of the search.
+    // Screens asked for by the paddle's shift, and spheres of the paddle's bounding ball (those
+    // the search would take without the screen) left out of it.
     EXPECT_GT(screened.mesh_screens(), screened.neighbour_rebuilds() + 5);
-    const Vec3 origin{0.003, 0, 0};
-    const Vec3 ball_centre = slide_then_turn
-                                 ? screened.mesh_motion(0)->pose().apply({0, 0, 0})
-                                 : origin + Rotation::about({0, 1, 0}, screened.mesh_angle_rad(0)).apply(-1.0 * origin);
-    const double ball_radius = norm(Vec3{0.02, 0.012, 0.002});
+    const ParticleStore& p = screened.particles();
     std::size_t in_ball = 0;
-    for (const Vec3& x : screened.particles().position)
-      in_ball += norm(x - ball_centre) <= ball_radius + kR ? 1 : 0;
+    for (std::size_t i = 0; i < p.size(); ++i) in_ball += screened.may_touch_mesh(0, p.position[i], p.radius[i]) ? 1 : 0;
     EXPECT_GT(screened.spheres_near_meshes(), 0u);
     EXPECT_LT(2 * screened.spheres_near_meshes(), in_ball);
     RecordProperty(slide_then_turn ? "in_ball_slide_then_turn" : "in_ball_turn", int(in_ball));

@@ -22,6 +22,8 @@ class NeighborList {
   // The row (i) of each pair: lets a loop run over a range of pairs without a loop per row.
   const std::vector<std::uint32_t>& owner() const { return owner_; }
   std::size_t pair_count() const { return partner_.size(); }
+  // The largest particle radius at the last rebuild (0 with no particles).
+  double max_radius_m() const { return max_radius_m_; }
   std::size_t memory_bytes() const;
 
  private:
@@ -35,6 +37,7 @@ class NeighborList {
   std::vector<std::vector<std::uint32_t>> thread_partner_;  // per thread, kept between rebuilds
   std::vector<std::size_t> thread_pairs_;                   // where each thread's pairs begin
   int nx_ = 1, ny_ = 1, nz_ = 1;
+  double max_radius_m_ = 0.0;
 };
 
 }  // namespace plowshare::dem

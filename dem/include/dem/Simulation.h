@@ -126,6 +126,13 @@ class Simulation {
   // mesh moves on by a skin between rebuilds; and the spheres the last screens left in reach.
   std::uint64_t mesh_screens() const { return mesh_screens_; }
   std::size_t spheres_near_meshes() const;
+  // False when a sphere cannot touch mesh m (outside its bounding ball at this step's pose):
+  // most spheres of a bed are far from a blade, and this spares them the frame change and the
+  // grid query; without the screen, every sphere for which it is true is searched.
+  bool may_touch_mesh(std::size_t m, const Vec3& x, double radius_m) const {
+    const double reach = meshes_[m].bounding_radius_m() + radius_m;
+    return norm2(x - mesh_bounding_centre_world_[m]) <= reach * reach;
+  }
   // First particle of each thread's range, then the particle count (set at each rebuild).
   const std::vector<std::uint32_t>& thread_range_begin() const { return range_begin_; }
   // True when the neighbour list was rebuilt during the last step, from the positions the
@@ -233,12 +240,6 @@ class Simulation {
   std::vector<Vec3> mesh_rest_centre_;
   std::vector<Vec3> mesh_world_centre_;
   std::vector<Vec3> mesh_bounding_centre_world_;  // the mesh's bounding ball, this step
-  // False when a sphere cannot touch mesh m (outside its bounding ball): most spheres of a bed
-  // are far from a blade, and this spares them the frame change and the grid query.
-  bool may_touch_mesh(std::size_t m, const Vec3& x, double radius_m) const {
-    const double reach = meshes_[m].bounding_radius_m() + radius_m;
-    return norm2(x - mesh_bounding_centre_world_[m]) <= reach * reach;
-  }
   // The mesh screen. Bit m of mesh_near_[i] (m < kScreenedMeshes) is clear when sphere i was,
   // at mesh m's last screen, farther than its radius plus two skins from every triangle, in the
   // rest frame. Until the next rebuild the sphere moves less than a skin from where it was then
@@ -254,7 +255,6 @@ class Simulation {
   std::vector<MeshScreenPose> mesh_screen_pose_;
   std::vector<std::uint8_t> mesh_near_;
   std::uint64_t mesh_screens_ = 0;
-  double screen_max_radius_m_ = 0.0;  // the largest radius at the last rebuild's screens
   // The screens run whatever the setting (the threads' ranges weigh the spheres they leave in
   // reach, so the ranges and the sums' order do not depend on it); the force loop reads them
   // only when the setting is on.
