@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package plowshare needs to build, test and benchmark.
-# Idempotent; fails loudly on the first error. Run as root (or with sudo).
+# Idempotent; fails loudly on the first error. Run as root (or with sudo). Chromium is for
+# the test that loads a study's report.html in a real browser.
 #   bash scripts/setup.sh          build, test, benchmark
 #   bash scripts/setup.sh --peer   also LIGGGHTS (the peer engine), Open MPI and the Python
 #                                  packages that the side-by-side scripts and plots use
@@ -23,6 +24,7 @@ packages=(
   libtomlplusplus-dev
   libcli11-dev
   nlohmann-json3-dev
+  chromium
 )
 
 if [ "${1:-}" = "--peer" ]; then

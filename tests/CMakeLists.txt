@@ -6,7 +6,7 @@ find_package(tomlplusplus REQUIRED)
 include(GoogleTest)
 
 function(plowshare_room_tests room)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${room}/*.cpp)
   if(NOT sources)
     return()
   endif()

@@ -78,4 +78,89 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
   return error;
 }
 
+namespace {
+
+// Closes an HDF5 identifier when it goes out of scope (negative ones are failures, not ids).
+class Hdf5Id {
+ public:
+  Hdf5Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  ~Hdf5Id() {
+    if (id_ >= 0) close_(id_);
+  }
+  Hdf5Id(const Hdf5Id&) = delete;
+  Hdf5Id& operator=(const Hdf5Id&) = delete;
+  hid_t get() const { return id_; }
+  bool ok() const { return id_ >= 0; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+std::optional<std::string> string_attribute(hid_t object, const std::string& name) {
+  if (H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
+  const Hdf5Id attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!attr.ok()) return std::nullopt;
+  const Hdf5Id type(H5Aget_type(attr.get()), H5Tclose);
+  if (!type.ok() || H5Tget_class(type.get()) != H5T_STRING) return std::nullopt;
+  if (H5Tis_variable_str(type.get()) > 0) {
+    char* text = nullptr;
+    const Hdf5Id memory(H5Tget_native_type(type.get(), H5T_DIR_ASCEND), H5Tclose);
+    if (H5Aread(attr.get(), memory.get(), &text) < 0 || text == nullptr) return std::nullopt;
+    std::string value(text);
+    H5free_memory(text);
+    return value;
+  }
+  std::string value(H5Tget_size(type.get()), '\0');
+  if (H5Aread(attr.get(), type.get(), value.data()) < 0) return std::nullopt;
+  value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
+  return value;
+}
+
+}  // namespace
+
+Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string& dataset) {
+  using R = Result<Hdf5Dataset>;
+  const QuietHdf5Errors quiet;
+  const Hdf5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) return R::failure("cannot open HDF5 file '" + path + "' for reading");
+  if (H5Lexists(file.get(), dataset.c_str(), H5P_DEFAULT) <= 0)
+    return R::failure(path + ": no dataset '" + dataset + "'");
+  const Hdf5Id ds(H5Dopen2(file.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  if (!ds.ok()) return R::failure(path + ": '" + dataset + "' is not a dataset");
+  const Hdf5Id space(H5Dget_space(ds.get()), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2) return R::failure(path + ": dataset '" + dataset + "' is not a table of one or two dimensions");
+  hsize_t dims[2] = {0, 1};
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  Hdf5Dataset d;
+  const auto slash = dataset.find_last_of('/');
+  d.name = slash == std::string::npos ? dataset : dataset.substr(slash + 1);
+  d.columns = rank == 2 ? std::size_t(dims[1]) : 1;
+  d.unit = string_attribute(ds.get(), "unit").value_or("");
+  const std::size_t count = std::size_t(dims[0]) * (rank == 2 ? std::size_t(dims[1]) : 1);
+  const Hdf5Id type(H5Dget_type(ds.get()), H5Tclose);
+  herr_t status = 0;
+  if (H5Tget_class(type.get()) == H5T_INTEGER) {
+    d.index.resize(count);
+    if (count) status = H5Dread(ds.get(), H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.index.data());
+  } else {
+    d.real.resize(count);
+    if (count) status = H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.real.data());
+  }
+  if (status < 0) return R::failure(path + ": cannot read dataset '" + dataset + "'");
+  return d;
+}
+
+std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
+                                                      const std::string& attribute) {
+  const QuietHdf5Errors quiet;
+  const Hdf5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) return std::nullopt;
+  if (object != "/" && H5Lexists(file.get(), object.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
+  const Hdf5Id o(H5Oopen(file.get(), object.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!o.ok()) return std::nullopt;
+  return string_attribute(o.get(), attribute);
+}
+
 }  // namespace plowshare::dem

@@ -9,8 +9,7 @@
 // doubles need two.
 // DEM-Engine and Chrono::GPU compute their contact forces in float likewise.
 //
-// On the Zen 1 machine of 2026-12-21 the double law was 37 % of the box bench's time; this one
-// took about 0.6 of its time in a first version (docs/dem-engine.md). Tested against the double law and against
+// What it gains and costs: docs/dem-engine.md. Tested against the double law and against
 // theory: BatchKernelThreaded.ReducedPrecision*, HertzImpact.ReducedPrecision*, the oblique impact's
 // momenta and the elastic bed's energy.
 #include <cmath>

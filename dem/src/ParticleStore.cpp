@@ -106,7 +106,7 @@ void permute_occupied_slots(std::vector<Slot>& slots, const std::vector<std::uin
 
 // In place: a rebuild of a settled or slowly moving bed moves few particles, and copying every
 // field through scratch arrays allocated at each rebuild (the wall and mesh slots are 544 B per
-// particle) took 13 % of the time settling 500k spheres, most of it in page faults.
+// particle) spent much of a large settle's time in page faults.
 void ParticleStore::permute(const std::vector<std::uint32_t>& order, int threads) {
   const PermutationCycles c = cycles_of(order);
   if (c.points.empty()) return;

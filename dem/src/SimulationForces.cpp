@@ -41,12 +41,10 @@ inline double surface_power_w(const ContactOutput& out, const Vec3& surface_velo
 
 // The few spheres of a block near a face are scattered through arrays the rest of the step
 // does not read for them (radius, mass and material: the pair passes of spheres all alike skip
-// them) or that hold only wall contacts (the slots); at 100k spheres those lines are out of the
+// them) or that hold only wall contacts (the slots); in a large bed those lines are out of the
 // caches when the wall pass comes. Asked for before the block's pair passes, they have
-// arrived: bound A/B at 100k 1.06x on one thread (six rounds 1.04-1.07; the slots alone
-// 1.01x, radius, mass and material alone 1.05x, every eighth row's lines without the reach
-// test 1.00x), 1.02x on two; at 20k 0.98-0.99x. Inlined into the block loop: as a call, the
-// registers it clobbers there cost more than it gained (0.99x).
+// arrived by then. Forced inline into the block loop: as a call, the registers it clobbers
+// there cost more than it saves (figures: docs/measurements.md, "Engine speed: box bench").
 [[gnu::always_inline]] inline void Simulation::request_wall_lines(std::uint32_t block_begin,
                                                                   std::uint32_t block_end) const {
   const ParticleStore& p = particles_;

@@ -46,11 +46,10 @@ using enum TouchingPairs::Lane;
 
 // What pass 2 and the sums after it read of a partner, requested some pairs ahead in pass 1.
 // Partners sit about one layer of cells further on in memory, a stride no hardware prefetcher
-// follows, and in a bed of 100k spheres their lines have left the caches since the last step:
-// bound A/B of the box bench (spheres all alike, the vector path) at 100k, 1.20x on one thread
-// and 1.10x on two (position alone gave 0.90 of that, all but position 0.96, all but force and
-// torque 0.96-0.97); at 20k, where the arrays stay cached, no change. The pair-by-pair path
-// does the same, untimed.
+// follows, and in a large bed their lines have left the caches since the last step; where the
+// arrays stay cached the requests cost nothing measurable. Each of the five arrays is asked
+// for, and the pair-by-pair path does the same as the vector path (figures:
+// docs/dem-engine.md, "Sphere pairs in three passes").
 struct PartnerLines {
   const Vec3* position;
   const Vec3* velocity;
@@ -65,7 +64,7 @@ struct PartnerLines {
         force(p.force.data()),
         torque(p.torque.data()) {}
   // Always inlined: a function of prefetches alone has no side effects to GCC, which then drops
-  // the calls to it (the lambda below lost every read prefetch that way in 736ff67).
+  // the calls to it (the lambda below would lose every read prefetch that way).
   [[gnu::always_inline]] void request(std::uint32_t j) const {
     __builtin_prefetch(position + j, 0, 3);
     __builtin_prefetch(velocity + j, 0, 3);
@@ -74,8 +73,8 @@ struct PartnerLines {
     __builtin_prefetch(torque + j, 1, 3);
   }
 };
-// Far enough ahead that a line from memory arrives before its use (at 100k, 16 pairs ahead gave
-// about 2 % less than 64, 8 pairs 2 % less than 16; 32 and 128 within 1 % of 64).
+// Far enough ahead that a line from memory arrives before its use; shorter distances ran
+// slower, longer ones no faster (docs/dem-engine.md).
 constexpr std::uint32_t kPartnerPrefetchPairs = 64;
 
 // The SIMD moves of histories (AVX-512 and AVX) take a PairHistory as one 32-byte row and the
@@ -148,9 +147,9 @@ inline void store_columns3(double* pack, std::size_t field, const __m512d& x, co
 #ifdef PLOWSHARE_PACK_QUARTETS
 // Without AVX-512, a pack's inputs move in and its histories out four contacts at a time: four
 // rows of (x, y, z[, w]) become columns of four by 128-bit loads and unpacks (no lane-crossing
-// permute, which Zen 1 splits into many operations), and back. The copy lane by lane took 23 %
-// of the box bench there, in two scalar memory operations per double. Data movement only: the
-// bits are those of the scalar copy.
+// permute, which Zen 1 splits into many operations), and back, in place of two scalar memory
+// operations per double for a copy lane by lane. Data movement only: the bits are those of the
+// scalar copy.
 struct Quartet {
   __m256d x, y, z, w;
 };
@@ -241,8 +240,8 @@ inline __m128d distance2_of_two(const Vec3* __restrict position, const std::uint
 // that the loop runs as SIMD code. Each line does what the scalar slot function does, in the
 // same order, so that the results are the same bits (the engine is built without contraction
 // into fused multiply-adds); RollingModel and damping are template arguments, as each run has one.
-// GCC's tuning for Zen 1 vectorizes by two doubles where it has no AVX-512; by four the box bench
-// ran 1.13x faster there (the same bits: the same operations per lane).
+// GCC's tuning for Zen 1 vectorizes by two doubles where it has no AVX-512; the law asks for four,
+// which is faster there and gives the same bits (the same operations per lane).
 #if defined(__AVX__) && !defined(__AVX512F__)
 #define PLOWSHARE_BATCH_LAW_WIDTH __attribute__((target("prefer-vector-width=256")))
 #else
@@ -800,7 +799,7 @@ void TouchingPairs::evaluate_batch(const ParticleStore& p, const MaterialTable& 
   }
   // The scalars of each contact: radius and mass unless all spheres are alike, and the row of
   // coefficients unless all are of one material (then every pair has that material's row, and
-  // the loop over the contacts' materials, 2 % of the box bench on Zen 1, is not needed).
+  // the loop over the contacts' materials is not needed).
   if (!uniform.alike && !single)
     for (std::size_t c = 0; c < count; ++c) {
       double* pack = packs + (c / kPack) * kPackDoubles;

@@ -1,9 +1,11 @@
 // design-study: the plowshare design tool's one command line.
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "design/DemScenarioRunner.h"
 #include "design/GeometryCommand.h"
+#include "design/StudyReportFile.h"
 #include "design/StudyRunner.h"
 
 int main(int argc, char** argv) {
@@ -53,6 +55,10 @@ int main(int argc, char** argv) {
   dem->add_option("scenario", scenario_path, "scenario TOML file")->required();
   dem->add_option("--out", scenario_out, "output .h5 file or folder");
 
+  std::string report_folder;
+  auto* report = app.add_subcommand("report", "rebuild a study's report.html from the files in its output folder");
+  report->add_option("folder", report_folder, "the study's output folder (it holds study.json)")->required();
+
   CLI11_PARSE(app, argc, argv);
 
   if (geo->parsed()) {
@@ -64,6 +70,14 @@ int main(int argc, char** argv) {
   }
   if (inspect->parsed()) return run_inspect_command(inspect_path, inspect_json, std::cout, std::cerr);
   if (dem->parsed()) return run_dem_scenario_file(scenario_path, scenario_out, std::cout);
+  if (report->parsed()) {
+    if (const auto error = write_study_report(report_folder)) {
+      std::cerr << "design-study report: " << *error << '\n';
+      return 2;
+    }
+    std::cout << "wrote " << (std::filesystem::path(report_folder) / "report.html").string() << '\n';
+    return 0;
+  }
   if (!study_path.empty()) {
     StudyRunOptions options;
     options.output_override = study_out;

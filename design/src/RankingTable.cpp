@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "design/report/Numbers.h"
+
 namespace plowshare::design {
 namespace {
 
@@ -197,19 +199,20 @@ std::string ranking_markdown(const std::vector<DesignResult>& results,
         << (objectives[k].goal == Goal::maximize ? "more is better" : "less is better") << ")";
   }
   out << ". Rank 1 is the front: no other design is better in one objective without being worse "
-         "in another. Values are means over the revolutions after the ramp, +/- their standard "
-         "deviation; definitions in docs/metrics.md.\n\n";
+         "in another. Values are means over the revolutions after the ramp, \u00b1 their standard "
+         "deviation, at three significant digits (ranking.csv has six); definitions in docs/metrics.md.\n\n";
   out << "| rank | design | promoted | area m2 | width m | moment max N m | lateral force at bottom N "
          "| force/moment at bottom 1/m | moment/area N m/m2 | moment/width N m/m | peak moment N m |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  auto pm = [](const MetricSpread& s) { return number(s.mean) + " +/- " + number(s.standard_deviation); };
+  auto pm = [](const MetricSpread& s) { return report::mean_and_spread(s.mean, s.standard_deviation, s.count); };
+  using report::significant;
   for (const auto& rd : ranked) {
     const DesignResult& r = results[rd.result];
     out << "| " << rd.pareto_rank << " | " << r.name << " | " << (rd.promoted ? "yes" : "") << " | "
-        << number(r.working_area_m2) << " | " << number(r.axial_width_m) << " | " << pm(r.loads.moment_max_nm)
+        << significant(r.working_area_m2) << " | " << significant(r.axial_width_m) << " | " << pm(r.loads.moment_max_nm)
         << " | " << pm(r.loads.lateral_force_at_bottom_n) << " | " << pm(r.loads.force_per_moment_at_bottom_1_m)
         << " | " << pm(r.loads.moment_per_area_n_m) << " | " << pm(r.loads.moment_per_width_n) << " | "
-        << number(r.loads.peak_moment_nm) << " |\n";
+        << significant(r.loads.peak_moment_nm) << " |\n";
   }
   out << patch_load_markdown(results, ranked);
   return out.str();

@@ -14,6 +14,7 @@
 #include "design/RevolutionReport.h"
 #include "design/ShortNumber.h"
 #include "design/StudyFile.h"
+#include "design/StudyReportFile.h"
 #include "geometry/GeometryError.h"
 #include "geometry/MeshIO.h"
 #include "geometry/PlowshareBuilder.h"
@@ -218,6 +219,11 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     write_text_atomically(dir / "study.json", resolved.dump(2) + "\n");
   };
 
+  // report.html follows study.json; a report that cannot be drawn costs the study nothing.
+  auto refresh_report = [&] {
+    if (const auto error = write_study_report(dir)) out << "  warning: report.html not written: " << *error << '\n';
+  };
+
   const PlowshareCellInput input{study.cell, study.fidelity, study.material, study.threads};
   if (options.designs_only) {
     json designs = json::array();
@@ -229,8 +235,9 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
                                {"simulation", "not run (--designs-only)"},
                                {"ranking", "not run"},
                                {"full_mixer", "not run"}});
-    out << "wrote " << (dir / "designs").string() << "/ and " << (dir / "study.json").string()
-        << "; no simulations (--designs-only)\n";
+    refresh_report();
+    out << "wrote " << (dir / "designs").string() << "/, " << (dir / "study.json").string()
+        << " and report.html; no simulations (--designs-only)\n";
     return 0;
   }
 
@@ -398,6 +405,23 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     run_timings[st.name] = record->wall_s;
     designs.push_back(st.entry);
     results.push_back(std::move(r));
+    if (&st != &stages.back()) {
+      // The designs so far in study.json and the report, the rest pending, while the study
+      // goes on: a long study can be read design by design.
+      json so_far = designs;
+      for (auto later = stages.begin() + (&st - stages.data()) + 1; later != stages.end(); ++later) {
+        json pending = later->entry;
+        pending["simulation"] = "pending: not run yet";
+        so_far.push_back(std::move(pending));
+      }
+      resolved["timings_s"]["runs"] = run_timings;
+      write_study_json(so_far, {{"geometry", "done"},
+                                {"simulation", "in progress: " + std::to_string(designs.size()) + " of " +
+                                                   std::to_string(stages.size()) + " designs"},
+                                {"ranking", "pending"},
+                                {"full_mixer", "pending"}});
+      refresh_report();
+    }
   }
 
   // Strays (designs no longer in the study, stale files): listed first, then removed. The
@@ -451,7 +475,8 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
     for (const auto& name : left_out) out << ' ' << name;
     out << '\n';
   }
-  out << "wrote " << (dir / "ranking.md").string() << ", ranking.csv, study.json, designs/, runs/\n";
+  refresh_report();
+  out << "wrote " << (dir / "ranking.md").string() << ", ranking.csv, study.json, report.html, designs/, runs/\n";
   out << "full-mixer runs for the promoted designs: pending (that stage does not exist yet)\n";
   return 0;
 }

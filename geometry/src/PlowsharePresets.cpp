@@ -50,7 +50,7 @@ PlowshareParameters variant1() {
 // cylindrical surface. An earlier reading (lobes shrunk to 14.4 mm x 6 mm reaching 20 mm
 // inward, a 45 mm x 100 mm rear surface: the same area and width) left the lobes almost
 // unloaded and Variant 2 with 2-5 % more sideways push than the original (the paper: 18 %);
-// README, "Which Variant 2".
+// docs/measurements.md, "which Variant 2".
 PlowshareParameters variant2() {
   PlowshareParameters p = variant1();
   p.blade_width_m = 0.3050;

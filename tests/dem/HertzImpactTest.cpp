@@ -240,7 +240,7 @@ TEST(HertzImpact, ObliqueImpactConservesMomentum) {
       ASSERT_GT(contact_steps, 100u);
       EXPECT_LT(norm(momentum() - before) / (norm(before) + 1e-12), 1e-12) << name;
       // Rounding accumulates over the 40 000 steps: 7.3e-13 with the double law, 1.4e-12 with the
-      // mixed one, 3.6e-10 with the float law, whose levers are float (2026-12-21). The bounds sit
+      // mixed one, 3.6e-10 with the float law, whose levers are float. The bounds sit
       // a few times above each; a lever of the wrong length would break it by orders of magnitude.
       if (rolling == RollingModel::none) {
         const double dl = norm(angular_momentum() - l_before) / norm(l_before);

@@ -125,7 +125,7 @@ TEST(PouredBedSlowThreaded, ReposeAngleGrowsWithFrictionAndRollingResistance) {
 
 // The law in float (SinglePrecisionBatchLaw.h) stands the same heap. Runs in the two precisions
 // part as chaotic flows do, so a heap's angle agrees only to its scatter between fills (eight
-// fills, 2026-12-21: 42.5 +- 1.4 deg in double, 42.6 +- 1.9 in float, 41.7 +- 1.1 in mixed);
+// fills: 42.5 +- 1.4 deg in double, 42.6 +- 1.9 in float, 41.7 +- 1.1 in mixed);
 // the means of three fills are compared, their difference's spread about 1.3 deg. A float law
 // that rounded the tangential history between steps stood heaps 1.1 to 3.1 deg lower on each
 // of four fills; halving friction and dropping rolling resistance takes them 30 deg lower.

@@ -139,7 +139,7 @@ TEST(PlowshareCell, WarnsWhenAGrainCannotPassBetweenTheBladeAndTheWall) {
     y_lo = std::min(y_lo, v.y);
     y_hi = std::max(y_hi, v.y);
   }
-  EXPECT_NEAR(y_hi - y_lo, 0.25338, 1e-4);  // README: the preset's axial width
+  EXPECT_NEAR(y_hi - y_lo, 0.25338, 1e-4);  // docs/measurements.md: the preset's axial width
   const PlowshareCell roomy = build_plowshare_cell(blade, coarse_input(0.005));
   EXPECT_NEAR(roomy.blade_to_end_plate_gap_m, 0.5 * (0.4 - (y_hi - y_lo)), 1e-12);
   PlowshareCellInput tight = coarse_input(0.005);

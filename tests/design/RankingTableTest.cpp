@@ -62,7 +62,8 @@ TEST(RankingTable, ParetoThenSortThenPromotion) {
   EXPECT_NE(csv.find("moment_max_nm_std"), std::string::npos);
   const std::string md = ranking_markdown(results, ranked, goals, "quick");
   EXPECT_NE(md.find("| 1 | variant2 | yes |"), std::string::npos) << md;
-  EXPECT_NE(md.find("89.7 +/- 8.97"), std::string::npos) << md;
+  // Three significant digits, the spread to the mean's last digit.
+  EXPECT_NE(md.find("89.7 \u00b1 9.0"), std::string::npos) << md;
   EXPECT_EQ(md.find("Force on each patch"), std::string::npos) << "no patch loads, no table";
 }
 

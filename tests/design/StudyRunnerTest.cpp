@@ -97,6 +97,10 @@ TEST(StudyRunner, TinyStudyRunsRanksReusesAndResumes) {
     EXPECT_TRUE(h5_has(h5, "/force_map/mean_force_n")) << name;
   }
   EXPECT_TRUE(fs::is_empty(results / "runs" / ".inflight"));
+  // The report follows the study (its content: tests/design/report).
+  const std::string report = read_file(results / "report.html");
+  EXPECT_NE(report.find("<tr data-design=\"original\">"), std::string::npos);
+  EXPECT_NE(report.find("<tr data-design=\"variant2\">"), std::string::npos);
 
   auto study_json = [&] { return read_json(results / "study.json"); };
   const auto j = study_json();

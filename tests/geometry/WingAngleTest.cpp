@@ -4,8 +4,8 @@
 // with b an arc length on the outer-edge circle (radius r_out); at radius rho the true arc
 // length is b rho / r_out, so the face's normal gives tan(sweep) rho / r_out: tan(sweep) at
 // the outer edge, less further in. With the moment arm rho, a frictionless wing's lateral force
-// per moment is tan(sweep) / r_out wherever it is pushed: the README's bound on the paper's
-// Table 3 rests on this.
+// per moment is tan(sweep) / r_out wherever it is pushed: the bound on the paper's Table 3 in
+// docs/measurements.md rests on this.
 #include <gtest/gtest.h>
 
 #include <cmath>

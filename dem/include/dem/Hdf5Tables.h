@@ -1,7 +1,9 @@
 #pragma once
 // Adds finished results (tables computed after a run, a force map with its mesh) to an HDF5
-// file that a run has written and closed, so that one file holds a run's whole record.
+// file that a run has written and closed, so that one file holds a run's whole record, and
+// reads such datasets back for whatever presents them later.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,5 +25,14 @@ struct Hdf5Dataset {
 ErrorText append_hdf5_group(const std::string& path, const std::string& group,
                             const std::vector<Hdf5Dataset>& datasets,
                             const std::vector<std::pair<std::string, std::string>>& attributes = {});
+
+// One dataset of a closed file: integer datasets into `index`, every other into `real`; rows
+// of two-dimensional datasets in `columns`; the "unit" attribute when there is one. Fails,
+// naming the file and the dataset, when either is missing or unreadable.
+Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string& dataset);
+
+// A string attribute of a group or dataset; nothing when it is missing or not a string.
+std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
+                                                      const std::string& attribute);
 
 }  // namespace plowshare::dem

@@ -57,13 +57,14 @@ struct FidelitySettings {
   // continues an interrupted run from its last one.
   double checkpoint_interval_s = 0.25;
   // The neighbour list's Verlet skin in sphere radii (a clump's: its largest member's; the
-  // engine's own default is half a radius). The blade flings spheres at metres per second, so that at half a radius the list
-  // was rebuilt every 8.5 steps in the cell at 5 mm; one radius ran the cell 1.10x faster,
-  // 1.25 the same, 1.5 slower, 0.35 slower still.
+  // engine's own default is half a radius). The blade flings spheres at metres per second, so
+  // that at half a radius the list is rebuilt every few steps in the cell; one radius was the
+  // fastest of the skins tried (docs/measurements.md).
   double neighbour_skin_radii = 1.0;
   // The sphere-pair law's arithmetic (ContactModelSettings.h): double by default, as every
-  // figure of the README. Float is validated against the double law and theory (tests/dem) and
-  // runs the box bench 1.2x faster, but the cell only 1.03x: the law is a small part of its step.
+  // figure of docs/measurements.md. Float is validated against the double law and theory
+  // (tests/dem) and speeds up the box bench, but the cell much less: the law is a small part of
+  // its step.
   dem::LawPrecision law_precision = dem::LawPrecision::double_precision;
 };
 
