@@ -212,13 +212,27 @@ dem::Result<StudyReportData> read_study_report_data(const fs::path& folder) {
     if (j.contains("promotion"))
       data.inputs.push_back({"promotion", text_of(j["promotion"].value("count", json(0))) + " by " +
                                               j["promotion"].value("criterion", std::string())});
-    if (j.contains("study_file")) data.inputs.push_back({"study file", text_of(j["study_file"])});
+    if (j.contains("study_file")) {
+      // As the user would type it from here: relative to the working folder when inside it.
+      fs::path file = text_of(j["study_file"]);
+      std::error_code ec;
+      const fs::path relative = file.lexically_relative(fs::current_path(ec));
+      if (!ec && !relative.empty() && *relative.begin() != "..") file = relative;
+      data.inputs.push_back({"study file", file.string()});
+    }
     if (j.contains("software"))
       data.inputs.push_back({"software", j["software"].value("name", std::string()) + " " +
                                              j["software"].value("version", std::string())});
+    // The stages in the pipeline's order, any others after them.
     const json stages = j.value("stages", json::object());
+    std::vector<std::string> order = {"geometry", "simulation", "ranking", "full_mixer"};
     for (const auto& [stage, status] : stages.items())
+      if (std::find(order.begin(), order.end(), stage) == order.end()) order.push_back(stage);
+    for (const auto& stage : order) {
+      if (!stages.contains(stage)) continue;
+      const json& status = stages[stage];
       data.stages.push_back({stage, status.is_object() ? status.value("status", status.dump()) : text_of(status)});
+    }
     for (const auto& entry : j["designs"]) {
       data.designs.push_back(design_report(entry, folder));
       data.designs.back().study_index = data.designs.size() - 1;
