@@ -34,3 +34,5 @@ endfunction()
 plowshare_room_tests(geometry)
 plowshare_room_tests(dem)
 plowshare_room_tests(design nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+# The design tests run the real command line (bad input, faults, an interrupted study).
+add_dependencies(design_tests design-study)

@@ -2,6 +2,12 @@
 
 namespace plowshare::dem::detail {
 
+// HDF5's clean-up at exit closes every file still open, and on one whose close failed (a full
+// disk) it crashes (in H5F__close_cb). Every file of the engine and the study is closed
+// explicitly before exit, so that clean-up is switched off, before any other HDF5 call: this
+// file is linked wherever the engine writes HDF5.
+[[maybe_unused]] const herr_t kNoHdf5CleanUpAtExit = H5dont_atexit();
+
 bool write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
   const hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, value.empty() ? 1 : value.size());

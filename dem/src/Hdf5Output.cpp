@@ -54,13 +54,22 @@ Result<std::unique_ptr<Hdf5Output>> Hdf5Output::create(const Hdf5OutputSettings&
   return R(std::move(out));
 }
 
-Hdf5Output::~Hdf5Output() {
+Hdf5Output::~Hdf5Output() { close(); }
+
+ErrorText Hdf5Output::close() {
   if (file_ >= 0) {
     flush_series();
     for (auto& s : series_)
-      if (s.id >= 0) H5Dclose(s.id);
-    H5Fclose(file_);
+      if (s.id >= 0) H5Dclose(s.id), s.id = -1;
+    if (H5Fclose(file_) < 0) note_failure("closing the file failed");
+    file_ = -1;
   }
+  if (error_.empty()) return std::nullopt;
+  return error_;
+}
+
+void Hdf5Output::note_failure(const std::string& what) {
+  if (error_.empty()) error_ = "'" + settings_.path + "': " + what + " (is the disk full?)";
 }
 
 void Hdf5Output::add_series(const std::string& name, const std::string& unit, int columns) {
@@ -196,7 +205,7 @@ void Hdf5Output::on_start(const Simulation& sim) {
                          std::string(law_precision_name(sim.sphere_pair_precision())));
   write_string_attribute(root, "layout", "plowshare dem output 1 (docs/dem-output.md)");
   H5Gclose(root);
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) note_failure("flushing the file failed");
 }
 
 void Hdf5Output::on_sample(const Simulation& sim) {
@@ -241,7 +250,7 @@ void Hdf5Output::on_sample(const Simulation& sim) {
   }
   if (++buffered_rows_ >= settings_.flush_every_samples) {
     flush_series();
-    H5Fflush(file_, H5F_SCOPE_GLOBAL);
+    if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) note_failure("flushing the file failed");
   }
 }
 
@@ -251,13 +260,14 @@ void Hdf5Output::flush_series() {
     const hsize_t cols = hsize_t(s.columns);
     const int rank = s.columns == 1 ? 1 : 2;
     const hsize_t new_dims[2] = {hsize_t(written_rows_ + buffered_rows_), cols};
-    H5Dset_extent(s.id, new_dims);
+    if (H5Dset_extent(s.id, new_dims) < 0) note_failure("extending " + s.name + " failed");
     const hid_t file_space = H5Dget_space(s.id);
     const hsize_t start[2] = {hsize_t(written_rows_), 0};
     const hsize_t count[2] = {hsize_t(buffered_rows_), cols};
     H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr);
     const hid_t mem_space = H5Screate_simple(rank, count, nullptr);
-    H5Dwrite(s.id, H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT, s.buffer.data());
+    if (H5Dwrite(s.id, H5T_NATIVE_DOUBLE, mem_space, file_space, H5P_DEFAULT, s.buffer.data()) < 0)
+      note_failure("writing " + s.name + " failed");
     H5Sclose(mem_space);
     H5Sclose(file_space);
     s.buffer.clear();
@@ -309,7 +319,7 @@ void Hdf5Output::add_mesh_shape(const Simulation& sim, std::size_t mesh) {
 
 void Hdf5Output::on_checkpoint(const Simulation&, StateWriter& out) {
   flush_series();
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) note_failure("flushing the file failed");
   out.put(std::string("hdf5-output-1"));
   out.put(std::uint64_t(written_rows_));
   out.put(std::uint64_t(series_.size()));
@@ -420,7 +430,7 @@ ErrorText Hdf5Output::on_restart(const Simulation& sim, StateReader& in) {
     if (H5Ldelete(file_, n.c_str(), H5P_DEFAULT) < 0) return file + ": cannot delete " + n;
   for (const auto& r : snapshots_)
     if (H5Lexists(file_, r.group.c_str(), H5P_DEFAULT) <= 0) return file + " has lost snapshot " + r.group;
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) note_failure("flushing the file failed");
   write_xdmf();
   return std::nullopt;
 }
@@ -531,7 +541,7 @@ void Hdf5Output::on_snapshot(const Simulation& sim) {
   std::snprintf(name, sizeof name, "/snapshots/%06zu", snapshots_.size());
   write_state(sim, name);
   flush_series();
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) note_failure("flushing the file failed");
   write_xdmf();
 }
 
@@ -542,7 +552,7 @@ void Hdf5Output::on_finish(const Simulation& sim) {
   write_state(sim, "/final");
   snapshots_.pop_back();  // /final duplicates the last snapshot in the XDMF view
   flush_series();
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  if (H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) note_failure("flushing the file failed");
   write_xdmf();
 }
 

@@ -17,15 +17,19 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   max_radius_m_ = 0.0;
   if (n == 0) return;
 
-  // Minima and maxima are exact in any order: the threads cannot change the grid.
-  double lo_x = p.position[0].x, lo_y = p.position[0].y, lo_z = p.position[0].z;
-  double hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
+  // Minima and maxima are exact in any order: the threads cannot change the grid. A particle
+  // whose position is not finite (a run that blew up) is left out of the grid's extent and put
+  // in its first cell, where it meets nobody: the list stays finite, and the run's own state
+  // check (Simulation::non_finite_state) says what happened instead of the grid growing forever.
+  double lo_x = INFINITY, lo_y = INFINITY, lo_z = INFINITY;
+  double hi_x = -INFINITY, hi_y = -INFINITY, hi_z = -INFINITY;
   double r_max = 0.0;
   const long long nn = (long long)n;
 #pragma omp parallel for schedule(static) num_threads(threads) \
     reduction(min : lo_x, lo_y, lo_z) reduction(max : hi_x, hi_y, hi_z, r_max)
   for (long long ii = 0; ii < nn; ++ii) {
     const Vec3& x = p.position[std::size_t(ii)];
+    if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z))) continue;
     lo_x = std::min(lo_x, x.x);
     lo_y = std::min(lo_y, x.y);
     lo_z = std::min(lo_z, x.z);
@@ -34,6 +38,7 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
     hi_z = std::max(hi_z, x.z);
     r_max = std::max(r_max, p.radius[std::size_t(ii)]);
   }
+  if (!(lo_x <= hi_x)) lo_x = lo_y = lo_z = hi_x = hi_y = hi_z = 0.0;  // no finite position at all
   const Vec3 lo{lo_x, lo_y, lo_z};
   const Vec3 hi{hi_x, hi_y, hi_z};
   max_radius_m_ = r_max;
@@ -61,6 +66,10 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   for (long long ii = 0; ii < nn; ++ii) {
     const std::size_t i = std::size_t(ii);
     const Vec3 d = p.position[i] - lo;
+    if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z))) {
+      cell_of_[i] = 0;
+      continue;
+    }
     const int ix = std::min(nx_ - 1, int(d.x * inv_h));
     const int iy = std::min(ny_ - 1, int(d.y * inv_h));
     const int iz = std::min(nz_ - 1, int(d.z * inv_h));

@@ -1,6 +1,8 @@
 #include "dem/RunController.h"
 
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 
 #include "dem/Checkpoint.h"
 
@@ -32,6 +34,11 @@ ErrorText RunController::continue_from(const std::string& checkpoint_path, Simul
   return std::nullopt;
 }
 
+namespace {
+// An O(N) scan every this many steps costs well under 1 % of the steps between.
+constexpr std::uint64_t kStateCheckEverySteps = 64;
+}  // namespace
+
 ErrorText RunController::run(Simulation& sim) {
   const double dt = sim.time_step_s();
   auto every = [dt](double interval) -> std::uint64_t {
@@ -59,11 +66,23 @@ ErrorText RunController::run(Simulation& sim) {
   // The step its next checkpoint fell due (0: none due). Right after a checkpoint none is due,
   // so a run continued from one goes on as the run that wrote it.
   std::uint64_t checkpoint_due_since = 0;
+  // Fault injection for the tests of an interrupted run: PLOWSHARE_FAULT_KILL_AFTER_CHECKPOINT=N
+  // kills the process (SIGKILL, as kill -9) right after its N-th checkpoint is on disk, so that
+  // a test of continuing meets the same state every time instead of racing a kill from outside.
+  const char* fault = std::getenv("PLOWSHARE_FAULT_KILL_AFTER_CHECKPOINT");
+  const long kill_after_checkpoint = fault ? std::strtol(fault, nullptr, 10) : 0;
+  long checkpoints_written = 0;
   while (sim.step_count() < last) {
     sim.step();
     for (const auto& inflow : inflows_) inflow.apply(sim);
-    for (auto* o : observers_) o->on_step(sim);
     const std::uint64_t k = sim.step_count();
+    // A scan of the state now and then, and before anything is written or the run ends: a run
+    // that blew up stops with the step and the particle named, not after hours of NaN.
+    const bool writes = (sample && k % sample == 0) || (snapshot && k % snapshot == 0) ||
+                        (checkpoint && k % checkpoint == 0) || k == last;
+    if (writes || k % kStateCheckEverySteps == 0)
+      if (auto e = sim.non_finite_state()) return e;
+    for (auto* o : observers_) o->on_step(sim);
     if (sample && (k % sample == 0 || (fresh && k == 1)))
       for (auto* o : observers_) o->on_sample(sim);
     if (snapshot && k % snapshot == 0)
@@ -79,6 +98,8 @@ ErrorText RunController::run(Simulation& sim) {
         states.push_back(w.bytes());
       }
       if (auto e = write_checkpoint(sim, schedule_.checkpoint_path, states)) return e;
+      ++checkpoints_written;
+      if (checkpoints_written == kill_after_checkpoint) std::raise(SIGKILL);
     }
   }
   for (auto* o : observers_) o->on_finish(sim);

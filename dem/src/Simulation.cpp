@@ -36,6 +36,30 @@ ErrorText Simulation::check_clump(const ClumpSpec& s) const {
   return std::nullopt;
 }
 
+namespace {
+
+// A particle whose centre lies beyond a closed face of a box wall would start pushed through
+// that face or never meet it: a set-up mistake, refused with the particle and the face named.
+ErrorText particle_behind_closed_face(const WallSettings& w, const std::vector<ParticleSpec>& particles) {
+  if (w.shape != WallShape::box) return std::nullopt;
+  static const char* kFace[6] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Vec3& x = particles[k].position_m;
+    const double c[3] = {x.x, x.y, x.z}, lo[3] = {w.min_m.x, w.min_m.y, w.min_m.z}, hi[3] = {w.max_m.x, w.max_m.y, w.max_m.z};
+    for (int a = 0; a < 3; ++a) {
+      const int face = c[a] < lo[a] ? 2 * a : c[a] > hi[a] ? 2 * a + 1 : -1;
+      if (face < 0 || w.open_faces[std::size_t(face)]) continue;
+      std::ostringstream s;
+      s << "particle " << k << " at (" << x.x << ", " << x.y << ", " << x.z << ") lies outside the closed face "
+        << kFace[face] << " of box wall '" << w.name << "': particles live inside the box";
+      return s.str();
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Result<Simulation> Simulation::create(const SimulationSettings& settings) {
   using R = Result<Simulation>;
   if (auto e = settings.models.validate()) return R::failure(*e);
@@ -56,6 +80,7 @@ Result<Simulation> Simulation::create(const SimulationSettings& settings) {
       ws.torque_reference_m = ws.rotation->origin_m;
     }
     sim.settings_.walls[w] = ws;
+    if (auto e = particle_behind_closed_face(ws, settings.particles)) return R::failure(*e);
     auto faces = make_faces(ws, std::uint32_t(w));
     sim.faces_.insert(sim.faces_.end(), faces.begin(), faces.end());
   }
@@ -550,6 +575,22 @@ void Simulation::restore_state(ParticleStore particles, std::uint64_t step_count
   pending_contacts_ = std::move(contacts);
   rebuild();
   forces_valid_ = true;  // forces and torques come with the restored state
+}
+
+ErrorText Simulation::non_finite_state() const {
+  const ParticleStore& p = particles_;
+  auto finite = [](const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const char* what = !finite(p.position[i]) ? "position" : !finite(p.velocity[i]) ? "velocity"
+                       : !finite(p.omega[i])  ? "angular velocity" : nullptr;
+    if (!what) continue;
+    std::ostringstream s;
+    s << "step " << step_count_ << " (t = " << time_s() << " s): particle " << p.id[i] << " has a non-finite " << what
+      << "; the run cannot go on. Likely causes: a time step too large for the stiffest contact (time_step_s = "
+      << dt_s_ << " s), or a value out of its physical range (gravity, density, radius, Young's modulus, speed)";
+    return s.str();
+  }
+  return std::nullopt;
 }
 
 std::size_t Simulation::memory_bytes() const {

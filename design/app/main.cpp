@@ -8,7 +8,9 @@
 #include "design/StudyReportFile.h"
 #include "design/StudyRunner.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   using namespace plowshare::design;
   CLI::App app{"design-study: design, simulate and rank plowshares for plough mixers"};
   app.set_version_flag("--version", std::string("plowshare ") + PLOWSHARE_VERSION_TEXT);
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
     return run_geometry_command(geometry, std::cout, std::cerr);
   }
   if (inspect->parsed()) return run_inspect_command(inspect_path, inspect_json, std::cout, std::cerr);
-  if (dem->parsed()) return run_dem_scenario_file(scenario_path, scenario_out, std::cout);
+  if (dem->parsed()) return run_dem_scenario_file(scenario_path, scenario_out, std::cout, std::cerr);
   if (report->parsed()) {
     if (const auto error = write_study_report(report_folder)) {
       std::cerr << "design-study report: " << *error << '\n';
@@ -88,4 +90,24 @@ int main(int argc, char** argv) {
   }
   std::cout << app.help();
   return 2;
+}
+
+}  // namespace
+
+// Exit codes: 0 done, 1 a run failed (or writing its results did), 2 refused input, 3 an
+// invalid mesh. Nothing a user gives ends in an uncaught exception.
+int main(int argc, char** argv) {
+  // Progress lines reach a pipe or a log as they are written, so a kill loses none of them.
+  std::cout << std::unitbuf;
+  try {
+    return run_command(argc, argv);
+  } catch (const std::bad_alloc&) {
+    std::cerr << "design-study: out of memory (a study or scenario larger than this machine holds: fewer or "
+                 "larger grains)\n";
+  } catch (const std::filesystem::filesystem_error& e) {
+    std::cerr << "design-study: " << e.what() << '\n';
+  } catch (const std::exception& e) {
+    std::cerr << "design-study: " << e.what() << '\n';
+  }
+  return 1;
 }

@@ -13,10 +13,10 @@ void write_text_atomically(const std::filesystem::path& path, const std::string&
   {
     std::ofstream out(staging, std::ios::binary | std::ios::trunc);
     out << content;
-    out.flush();
+    out.close();  // the last buffer's write fails here when the disk is full
     if (!out) {
       fs::remove(staging);
-      throw std::runtime_error(path.string() + ": cannot write");
+      throw std::runtime_error(path.string() + ": cannot write (writing failed: is the disk full?)");
     }
   }
   fs::rename(staging, path);

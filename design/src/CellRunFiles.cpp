@@ -180,6 +180,13 @@ std::optional<CellRunRecord> read_run_record(const fs::path& path, const std::st
   }
 }
 
+bool complete_run_file(const fs::path& h5_path) {
+  for (const char* dataset : {"/metrics/load_history/moment_nm", "/metrics/revolutions/moment_max_nm",
+                              "/force_map/mean_force_magnitude_n"})
+    if (!dem::read_hdf5_dataset(h5_path.string(), dataset)) return false;
+  return true;
+}
+
 void append_run_results(const fs::path& h5_path, const PlowshareCell& cell, const CellRunRecord& r,
                         const PlowshareLoadSummary& summary) {
   using dem::Hdf5Dataset;

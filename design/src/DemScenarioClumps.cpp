@@ -44,7 +44,7 @@ void parse_clump_template(Context& c, const DemScenarioTable& t, DemScenario& s)
       if (!m) t.fail("spheres", "must be a non-empty array of { centre_m = [x, y, z], radius_m = r }");
       const DemScenarioTable mt(*m, t.file(), t.key_path("spheres") + "[" + std::to_string(k) + "]");
       mt.allow_only({"centre_m", "radius_m"});
-      members.push_back({mt.vec3("centre_m"), mt.positive("radius_m")});
+      members.push_back({mt.vec3("centre_m"), mt.in_range("radius_m", 1e-7, 100.0, "m")});
     }
     made = dem::make_clump_template(name, std::move(members), int(cells));
   } else {
@@ -83,7 +83,7 @@ void parse_clump(const Context& c, const DemScenarioTable& t, DemScenario& s) {
   }
   k.velocity_m_s = t.vec3_or("velocity_m_s", {});
   k.omega_rad_s = t.vec3_or("angular_velocity_rad_s", {});
-  k.family = unsigned(t.integer_or("family", 0));
+  k.family = t.family_or("family", 0);
   s.simulation.clumps.push_back(k);
 }
 
@@ -95,7 +95,7 @@ void parse_clump_insert(const Context& c, const DemScenarioTable& t, DemScenario
   proto.template_index = ref.index;
   proto.material = ref.material;
   proto.velocity_m_s = t.vec3_or("velocity_m_s", {});
-  proto.family = unsigned(t.integer_or("family", 0));
+  proto.family = t.family_or("family", 0);
   const auto seed = std::uint64_t(t.integer_or("seed", std::int64_t(index) + 1));
   if (kind == "hcp") {
     t.allow_only({"kind", "clump_template", "region", "spacing_m", "velocity_m_s", "family", "seed"});

@@ -69,11 +69,11 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
     dem::Material m;
     m.name = t.string("name");
     if (c.materials.count(m.name)) t.fail("name", "duplicate material '" + m.name + "'");
-    m.youngs_modulus_pa = t.positive("youngs_modulus_pa");
+    m.youngs_modulus_pa = t.in_range("youngs_modulus_pa", 1.0, 1e13, "Pa");
     m.poisson_ratio = t.number_or("poisson_ratio", 0.3);
     if (!(m.poisson_ratio > -1.0 && m.poisson_ratio < 0.5))
       t.fail("poisson_ratio", "must be in (-1, 0.5)");
-    m.density_kg_m3 = t.positive("density_kg_m3");
+    m.density_kg_m3 = t.in_range("density_kg_m3", 1.0, 1e6, "kg/m3");
     coefficients(t, m.restitution, m.friction, m.rolling_resistance);
     c.materials[m.name] = unsigned(s.simulation.materials.size());
     s.simulation.materials.push_back(m);
@@ -125,10 +125,10 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
     if (t.has("radius_m")) {
       if (t.has("min_radius_m") || t.has("max_radius_m"))
         t.fail("radius_m", "give either radius_m or min_radius_m/max_radius_m");
-      tp.min_radius_m = tp.max_radius_m = t.positive("radius_m");
+      tp.min_radius_m = tp.max_radius_m = t.in_range("radius_m", 1e-7, 100.0, "m");
     } else {
-      tp.min_radius_m = t.positive("min_radius_m");
-      tp.max_radius_m = t.positive("max_radius_m");
+      tp.min_radius_m = t.in_range("min_radius_m", 1e-7, 100.0, "m");
+      tp.max_radius_m = t.in_range("max_radius_m", 1e-7, 100.0, "m");
       if (tp.max_radius_m < tp.min_radius_m) t.fail("max_radius_m", "must be >= min_radius_m");
     }
     c.templates[name] = tp;
@@ -153,7 +153,7 @@ DemScenario parse(const toml::table& doc, const std::string& file, const std::st
     p.position_m = t.vec3("position_m");
     p.velocity_m_s = t.vec3_or("velocity_m_s", {});
     p.omega_rad_s = t.vec3_or("angular_velocity_rad_s", {});
-    p.family = unsigned(t.integer_or("family", 0));
+    p.family = t.family_or("family", 0);
     s.simulation.particles.push_back(p);
     particle_tables.push_back(t);
   });

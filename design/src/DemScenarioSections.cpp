@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <unordered_map>
 
 #include "dem/ContactModelRegistry.h"
@@ -56,12 +57,19 @@ dem::Region parse_region(const DemScenarioTable& parent, std::string_view key) {
 
 void parse_simulation(const DemScenarioTable& t, DemScenario& s) {
   t.allow_only({"duration_s", "time_step_s", "max_impact_speed_m_s", "gravity_m_s2", "skin_m",
-                "threads"});
-  s.schedule.end_time_s = t.positive("duration_s");
-  if (t.has("time_step_s")) s.simulation.time_step_s = t.positive("time_step_s");
+                "threads", "max_particles"});
+  if (t.has("max_particles")) s.max_particles = double(t.in_range("max_particles", 1.0, 1e10, "particles"));
+  s.schedule.end_time_s = t.in_range("duration_s", 1e-9, 1e6, "s");
+  if (t.has("time_step_s")) {
+    s.simulation.time_step_s = t.in_range("time_step_s", 1e-12, 1.0, "s");
+    if (s.simulation.time_step_s > s.schedule.end_time_s)
+      t.fail("time_step_s", "is longer than duration_s: the run would take no step");
+  }
   if (t.has("max_impact_speed_m_s"))
     s.simulation.max_impact_speed_m_s = t.positive("max_impact_speed_m_s");
   s.simulation.gravity_m_s2 = t.vec3_or("gravity_m_s2", {0, 0, -9.81});
+  if (norm(s.simulation.gravity_m_s2) > 1000.0)
+    t.fail("gravity_m_s2", "must be at most 1000 m/s2 (a hundred g) in magnitude");
   if (t.has("skin_m")) s.simulation.skin_m = t.positive("skin_m");
   const auto threads = t.integer_or("threads", 0);
   if (threads < 0 || threads > 1024) t.fail("threads", "must be between 0 (automatic) and 1024");
@@ -261,7 +269,7 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
   if (it == c.templates.end()) t.fail("template", "unknown template '" + tname + "'");
   const Template& tp = it->second;
   const Vec3 velocity = t.vec3_or("velocity_m_s", {});
-  const unsigned family = unsigned(t.integer_or("family", 0));
+  const unsigned family = t.family_or("family", 0);
   if (kind == "hcp") {
     t.allow_only({"kind", "template", "region", "spacing_m", "velocity_m_s", "family"});
     if (tp.min_radius_m != tp.max_radius_m)
@@ -270,6 +278,15 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
     f.region = parse_region(t, "region");
     f.spacing_m = t.has("spacing_m") ? t.positive("spacing_m") : 2.0 * tp.max_radius_m;
     if (f.spacing_m < 2.0 * tp.max_radius_m) t.fail("spacing_m", "must be at least the diameter");
+    // A close packing of spacing d holds sqrt(2) / d^3 sites per unit volume.
+    const double sites = f.region.volume_m3() * std::sqrt(2.0) / (f.spacing_m * f.spacing_m * f.spacing_m);
+    if (sites > s.max_particles) {
+      std::ostringstream m;
+      m << "an hcp lattice of spacing " << f.spacing_m << " m over this region places about " << sites
+        << " particles (about " << sites * 1e-9 * dem::kEstimatedBytesPerSphere << " GB), more than [simulation] max_particles = "
+        << s.max_particles << "; raise that key to run it, or coarsen the lattice";
+      t.fail("region", m.str());
+    }
     f.particle.radius_m = tp.max_radius_m;
     f.particle.material = tp.material;
     f.particle.velocity_m_s = velocity;

@@ -1,6 +1,7 @@
 #include "DemScenarioTable.h"
 
 #include <algorithm>
+#include <sstream>
 #include <cmath>
 
 namespace plowshare::design {
@@ -56,6 +57,22 @@ double DemScenarioTable::positive(std::string_view key) const {
   const double v = number(key);
   if (!(v > 0.0)) fail(key, "must be > 0 (got " + std::to_string(v) + ")");
   return v;
+}
+
+double DemScenarioTable::in_range(std::string_view key, double low, double high, std::string_view unit) const {
+  const double v = number(key);
+  if (!(v >= low && v <= high)) {
+    std::ostringstream s;
+    s << "must be from " << low << " to " << high << ' ' << unit << " (got " << v << ")";
+    fail(key, s.str());
+  }
+  return v;
+}
+
+unsigned DemScenarioTable::family_or(std::string_view key, unsigned fallback) const {
+  const std::int64_t v = integer_or(key, fallback);
+  if (v < 0 || v > 4294967295ll) fail(key, "must be an integer from 0 to 4294967295 (got " + std::to_string(v) + ")");
+  return unsigned(v);
 }
 
 double DemScenarioTable::non_negative_or(std::string_view key, double fallback) const {

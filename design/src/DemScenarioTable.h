@@ -30,6 +30,10 @@ class DemScenarioTable {
   double number(std::string_view key) const;
   double number_or(std::string_view key, double fallback) const;
   double positive(std::string_view key) const;
+  // A number in [low, high]; the refusal names the range and its unit.
+  double in_range(std::string_view key, double low, double high, std::string_view unit) const;
+  // A group tag: an integer from 0 to 4294967295.
+  unsigned family_or(std::string_view key, unsigned fallback) const;
   double non_negative_or(std::string_view key, double fallback) const;
   std::int64_t integer_or(std::string_view key, std::int64_t fallback) const;
   bool boolean_or(std::string_view key, bool fallback) const;

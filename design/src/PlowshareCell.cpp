@@ -7,6 +7,7 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "dem/ClumpInsertion.h"
@@ -170,6 +171,20 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   if (wanted < 10) {
     throw std::invalid_argument("cell.bulk_fill_fraction: the fill holds only " + std::to_string(wanted) +
                                 " grains of radius " + std::to_string(r) + " m; raise the fill");
+  }
+
+  // Before any memory is taken for them: the spheres of the fill, and the lattice they are
+  // drawn from (a close packing of spacing d holds sqrt(2) / d^3 sites per unit volume).
+  const double spheres = double(wanted) * double(clumped ? clump->members.size() : 1);
+  const double lattice_spacing = 2.0 * grain_radius * kLatticeGap;
+  const double lattice_sites = drum_volume * std::sqrt(2.0) / (lattice_spacing * lattice_spacing * lattice_spacing);
+  if (spheres > in.fidelity.max_spheres || lattice_sites > 10.0 * in.fidelity.max_spheres) {
+    std::ostringstream m;
+    m << "fidelity.particle_radius_m = " << r << " m: the cell would hold about " << spheres
+      << " spheres (about " << spheres * dem::kEstimatedBytesPerSphere * 1e-9 << " GB for the engine) from a lattice of about "
+      << lattice_sites << " sites, more than fidelity.max_spheres = " << in.fidelity.max_spheres
+      << " allows; raise that key to run it, or take larger grains";
+    throw std::invalid_argument(m.str());
   }
 
   // Lattice sites inside the drum and clear of the blade at rest, highest first.

@@ -41,6 +41,9 @@ void check_name(const Table& t, std::string_view key, const std::string& name) {
           std::string::npos) {
     t.fail(key, "'" + name + "' must be 1-80 letters, digits, '_', '-' or '.' (it names files)");
   }
+  // "." and ".." are folders already: out/.. would be the working folder.
+  if (name.find_first_not_of('.') == std::string::npos)
+    t.fail(key, "'" + name + "' must hold a letter, digit, '_' or '-' (it names files and folders)");
 }
 
 // Applies "set" overrides on top of a preset, turning geometry refusals into located errors.
@@ -227,7 +230,8 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
   }
   if (auto f = top.table("fidelity")) {
     f->allow_only({"particle_radius_m", "duration_s", "revolutions_averaged", "output_interval_s",
-                   "snapshot_interval_s", "checkpoint_interval_s", "neighbour_skin_radii", "law_precision"});
+                   "snapshot_interval_s", "checkpoint_interval_s", "neighbour_skin_radii", "law_precision",
+                   "max_spheres"});
     auto& fid = study.fidelity;
     fid.particle_radius_m = f->number_or("particle_radius_m", fid.particle_radius_m);
     if (!(fid.particle_radius_m >= 1e-4 && fid.particle_radius_m <= 0.02)) {
@@ -246,6 +250,8 @@ StudyFile read_study_file_unchecked(const fs::path& path) {
     fid.neighbour_skin_radii = f->number_or("neighbour_skin_radii", fid.neighbour_skin_radii);
     if (!(fid.neighbour_skin_radii > 0.0 && fid.neighbour_skin_radii <= 4.0))
       f->fail("neighbour_skin_radii", "must be in (0, 4] sphere radii");
+    fid.max_spheres = f->number_or("max_spheres", fid.max_spheres);
+    if (!(fid.max_spheres >= 100.0 && fid.max_spheres <= 1e10)) f->fail("max_spheres", "must be from 100 to 1e10");
     if (f->has("law_precision"))
       if (auto e = dem::select_law_precision(f->string("law_precision"), fid.law_precision))
         f->fail("law_precision", *e);

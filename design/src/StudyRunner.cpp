@@ -8,6 +8,7 @@
 #include "design/AtomicFile.h"
 #include "design/CellRunFiles.h"
 #include "design/MeshReport.h"
+#include "design/OutputLock.h"
 #include "design/PlowshareCell.h"
 #include "design/PlowshareCellRun.h"
 #include "design/RankingTable.h"
@@ -131,6 +132,19 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
               : ", sphere pairs in " + std::string(dem::law_precision_name(study.fidelity.law_precision)))
       << " -> " << dir.string() << '\n';
 
+  for (const fs::path& folder : {dir, dir / "designs"}) {
+    if (const auto problem = prepare_output_folder(folder)) {
+      err << "design-study: " << *problem << '\n';
+      return 2;
+    }
+  }
+  std::string lock_refusal;
+  const auto lock = OutputLock::acquire(dir / ".lock", lock_refusal);
+  if (!lock) {
+    err << "design-study: " << lock_refusal << '\n';
+    return 2;
+  }
+
   // Stage 1: geometry.
   std::vector<DesignStage> stages;
   try {
@@ -244,7 +258,12 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   // Stage 2: one cell run per design, reused when its inputs are unchanged.
   const fs::path runs = dir / "runs";
   const fs::path inflight = runs / ".inflight";
-  fs::create_directories(inflight);
+  for (const fs::path& folder : {runs, inflight}) {
+    if (const auto problem = prepare_output_folder(folder)) {
+      err << "design-study: " << *problem << '\n';
+      return 2;
+    }
+  }
   // The run in flight when a study was interrupted is continued from its checkpoint (when its
   // inputs are unchanged); whatever else the folder holds is cleared once the runs are done.
   // Every file a design's run can leave in flight: its run files, checkpoint and record.
@@ -295,7 +314,15 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
       publish_finished_run(st.name);
       completed_publishing = true;
     }
-    if (!rerun && fs::exists(runs / (st.name + ".h5"))) record = read_run_record(record_path, hash);
+    if (!rerun && fs::exists(runs / (st.name + ".h5"))) {
+      record = read_run_record(record_path, hash);
+      // The record is written last, but the run file can still be damaged or cut after it.
+      if (record && !complete_run_file(runs / (st.name + ".h5"))) {
+        out << "  run " << st.name << ": runs/" << st.name
+            << ".h5 is damaged or incomplete: the run is done again\n";
+        record.reset();
+      }
+    }
     const bool reused = record.has_value();
     if (!reused && !selected(st.name)) {
       out << "  run " << st.name << ": not run (not among --only, and no finished run with these inputs)\n";

@@ -1,5 +1,7 @@
 #include "geometry/MeshCheck.h"
 
+#include <cmath>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -71,6 +73,13 @@ std::size_t count_non_manifold_vertices(const TriangleMesh& mesh, std::string* f
 
 MeshCheckReport check_mesh(const TriangleMesh& mesh) {
   MeshCheckReport r;
+  // The predicates below need finite coordinates.
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    const Vec3& x = mesh.vertices[v];
+    if (std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z)) continue;
+    if (r.non_finite_vertices++ == 0) r.problems.push_back("vertex " + std::to_string(v) + " has a non-finite coordinate");
+  }
+  if (r.non_finite_vertices > 0) return r;
   std::map<std::pair<std::uint32_t, std::uint32_t>, EdgeUse> edges;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
@@ -129,7 +138,7 @@ MeshCheckReport check_mesh(const TriangleMesh& mesh) {
                          at(mesh.vertices[first_flipped->first]));
   }
   r.signed_volume_m3 = detail::signed_volume(mesh);
-  if (r.closed() && r.consistently_oriented() && r.signed_volume_m3 <= 0.0) {
+  if (r.closed() && r.consistently_oriented() && !(r.signed_volume_m3 > 0.0)) {
     r.problems.push_back("inward oriented: the faces' normals point into the solid");
   }
 

@@ -7,7 +7,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <sstream>
 
+#include "CheckedFileSystem.h"
 #include "MeshRepair.h"
 #include "PlyPatchFile.h"
 #include "geometry/GeometryError.h"
@@ -124,9 +127,12 @@ void export_with_assimp(const TriangleMesh& mesh, const fs::path& path, const ch
   const std::string id = format_id;
   auto scene = to_scene(mesh, id == "stl" || id == "stlb");
   Assimp::Exporter exporter;
+  auto* files = new detail::CheckedFileSystem();  // owned by the exporter
+  exporter.SetIOHandler(files);
   if (exporter.Export(scene.get(), format_id, path.string()) != aiReturn_SUCCESS) {
     throw GeometryError(path.string() + ": writing failed: " + exporter.GetErrorString());
   }
+  if (!files->failure().empty()) throw GeometryError("writing failed: " + files->failure());
 }
 
 TriangleMesh import_with_assimp(const fs::path& path) {
@@ -229,13 +235,35 @@ void write_mesh(const TriangleMesh& mesh, const fs::path& path) {
   write_mesh(mesh, path, mesh_format_for(path));
 }
 
+namespace {
+
+// A vertex a reader let through that no solid of metres can have: every later step (repair,
+// checks, the engine) needs finite coordinates of a sane size.
+void refuse_impossible_vertices(const TriangleMesh& soup, const fs::path& path) {
+  constexpr double kLargestCoordinate_m = 1e6;
+  for (std::size_t k = 0; k < soup.vertices.size(); ++k) {
+    const Vec3& v = soup.vertices[k];
+    const bool finite = std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+    if (finite && std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}) <= kLargestCoordinate_m) continue;
+    std::ostringstream s;
+    s << path.string() << ": vertex " << k << " is (" << v.x << ", " << v.y << ", " << v.z << "): "
+      << (finite ? "farther than 1e6 from the origin" : "not a finite number")
+      << "; expected coordinates in metres of a mesh near the origin";
+    throw GeometryError(s.str());
+  }
+}
+
+}  // namespace
+
 LoadedMesh read_mesh(const fs::path& path) {
   if (!fs::exists(path)) throw GeometryError(path.string() + ": no such file");
   mesh_format_for(path);  // refuses unknown extensions with a clear message
   LoadedMesh loaded;
-  const TriangleMesh soup = lower_extension(path) == ".ply" && detail::is_patch_ply(path)
-                                ? detail::read_patch_ply(path)
-                                : import_with_assimp(path);
+  const bool ply = lower_extension(path) == ".ply";
+  // Assimp's PLY reader does not return from a header cut short: such a file is refused here.
+  if (ply) detail::require_complete_ply_header(path);
+  const TriangleMesh soup = ply && detail::is_patch_ply(path) ? detail::read_patch_ply(path) : import_with_assimp(path);
+  refuse_impossible_vertices(soup, path);
   loaded.mesh = detail::repair_triangle_soup(soup, path.string(), loaded.repairs);
   const MeshCheckReport report = check_mesh(loaded.mesh);
   if (!report.two_manifold()) {

@@ -1,5 +1,6 @@
 #include "PlyPatchFile.h"
 
+#include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -8,6 +9,9 @@
 
 namespace plowshare::geometry::detail {
 namespace {
+
+// The patch property is an unsigned short.
+constexpr std::size_t kLargestPatch = 65535;
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& why) {
   throw GeometryError(path.string() + ": " + why);
@@ -60,7 +64,18 @@ void write_patch_ply(const TriangleMesh& mesh, const std::filesystem::path& path
           << (labelled ? mesh.face_patch[f] : 0) << '\n';
     }
   }
-  if (!out) fail(path, "write failed");
+  out.close();  // the last buffer's write fails here when the disk is full
+  if (!out) fail(path, std::string("writing failed: ") + std::strerror(errno));
+}
+
+void require_complete_ply_header(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  if (head.rfind("ply", 0) != 0) fail(path, "not a PLY file: it does not start with 'ply'");
+  if (head.find("\nend_header") == std::string::npos)
+    fail(path, "PLY header has no end_header line in its first 64 kB: cut short or not a PLY file");
 }
 
 bool is_patch_ply(const std::filesystem::path& path) {
@@ -97,17 +112,29 @@ TriangleMesh read_patch_ply(const std::filesystem::path& path) {
       std::size_t id = 0;
       std::string name;
       if (words >> tag >> what >> id >> name && tag == "plowshare" && what == "patch") {
+        if (id > kLargestPatch) fail(path, "patch comment names patch " + std::to_string(id) + "; patches are 0 to 65535");
         if (mesh.patch_names.size() <= id) mesh.patch_names.resize(id + 1, "unlabelled");
         mesh.patch_names[id] = name;
       }
     } else if (key == "element") {
       std::string what;
       std::size_t count = 0;
-      words >> what >> count;
+      if (!(words >> what >> count) || (what != "vertex" && what != "face"))
+        fail(path, "PLY header line '" + line + "': expected 'element vertex N' or 'element face N'");
       (what == "vertex" ? vertex_count : face_count) = count;
     }
   }
   if (line != "end_header") fail(path, "PLY header has no end_header line");
+  // The counts against what the file holds, before anything is sized by them: each vertex and
+  // face takes at least this many bytes (binary: 3 doubles; a count byte, 3 indices, a patch;
+  // ASCII: "0 0 0\n" and "3 0 0 0 0\n").
+  const std::uintmax_t body = std::filesystem::file_size(path) - std::uintmax_t(in.tellg());
+  const double needed = binary ? 24.0 * double(vertex_count) + 15.0 * double(face_count)
+                               : 6.0 * double(vertex_count) + 10.0 * double(face_count);
+  if (needed > double(body))
+    fail(path, "the header claims " + std::to_string(vertex_count) + " vertices and " + std::to_string(face_count) +
+                   " faces, which need at least " + std::to_string(std::uintmax_t(needed)) + " bytes; the file holds " +
+                   std::to_string(body) + " after its header");
   mesh.vertices.resize(vertex_count);
   mesh.triangles.resize(face_count);
   mesh.face_patch.resize(face_count);
@@ -137,6 +164,7 @@ TriangleMesh read_patch_ply(const std::filesystem::path& path) {
                        " of " + std::to_string(vertex_count));
       }
     }
+    if (patch > kLargestPatch) fail(path, "face " + std::to_string(f) + " names patch " + std::to_string(patch) + "; patches are 0 to 65535");
     if (patch >= mesh.patch_names.size()) mesh.patch_names.resize(patch + 1, "unlabelled");
     mesh.face_patch[f] = static_cast<std::uint16_t>(patch);
   }

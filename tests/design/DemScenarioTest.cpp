@@ -154,7 +154,7 @@ TEST(DemScenario, WrongTypeIsRefused) {
 TEST(DemScenario, ImpossibleValuesAreRefused) {
   const std::string neg = variant("radius_m = 0.002", "radius_m = -0.002");
   EXPECT_EQ(error_of(neg), "case.toml:" + std::to_string(line_of(neg, "radius_m = -")) +
-                               ": template[0].radius_m: must be > 0 (got -0.002000)");
+                               ": template[0].radius_m: must be from 1e-07 to 100 m (got -0.002)");
   const std::string e0 = variant("restitution = 0.5", "restitution = 0.0");
   EXPECT_EQ(error_of(e0), "case.toml:" + std::to_string(line_of(e0, "restitution = 0.0")) +
                               ": material[0].restitution: must be in (0, 1]");

@@ -15,6 +15,7 @@
 
 #include <signal.h>
 #include <sys/wait.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include "../support/Hdf5Reading.h"
@@ -264,39 +265,40 @@ TEST(StudyRunner, AStudyKilledMidRunContinuesTheRunFromItsCheckpoint) {
   std::ostringstream out, err;
   ASSERT_EQ(run_study(dir / "whole" / "study.toml", {}, out, err), 0) << err.str();
 
-  const fs::path checkpoint = dir / "killed" / "results" / "runs" / ".inflight" / "original.checkpoint";
+  // The real design-study in a process of its own (exec'd, so no fork after OpenMP), killed
+  // with SIGKILL right after its first checkpoint (t = 0.1 s of 0.65 s) is on disk by the
+  // engine's fault injection: the same state every time, where a kill from outside raced it.
+  const std::string binary = std::string(PLOWSHARE_BINARY_DIR) + "/design-study";
+  const std::string study_file = (dir / "killed" / "study.toml").string();
+  std::vector<std::string> env_text = {"PLOWSHARE_FAULT_KILL_AFTER_CHECKPOINT=1"};
+  for (char** e = environ; *e; ++e)
+    if (std::string(*e).rfind("PLOWSHARE_FAULT_", 0) != 0) env_text.push_back(*e);
+  std::vector<char*> env;
+  for (auto& e : env_text) env.push_back(e.data());
+  env.push_back(nullptr);
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    std::ostringstream o, e;
-    _exit(run_study(dir / "killed" / "study.toml", {}, o, e));
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    execle(binary.c_str(), binary.c_str(), study_file.c_str(), static_cast<char*>(nullptr), env.data());
+    _exit(127);
   }
-  // Killed as soon as its first checkpoint (t = 0.1 s, of 0.65 s) is on disk.
-  bool killed = false;
-  const auto started = std::chrono::steady_clock::now();
-  while (std::chrono::steady_clock::now() - started < std::chrono::seconds(300)) {
-    if (fs::exists(checkpoint)) {
-      kill(child, SIGKILL);
-      killed = true;
-      break;
-    }
-    if (waitpid(child, nullptr, WNOHANG) == child) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  if (!killed) kill(child, SIGKILL);
-  waitpid(child, nullptr, 0);
-  ASSERT_TRUE(killed) << "the study ended or hung before its first checkpoint";
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+      << "expected the kill after the first checkpoint; status " << status << " (127: " << binary << " did not start)";
+  EXPECT_TRUE(fs::exists(dir / "killed" / "results" / "runs" / ".inflight" / "original.checkpoint"));
   EXPECT_FALSE(fs::exists(dir / "killed" / "results" / "runs" / "original.json"));
 
   std::ostringstream again;
   ASSERT_EQ(run_study(dir / "killed" / "study.toml", {}, again, err), 0) << err.str();
-  // The kill comes right after the checkpoint's HDF5 flush, so the file reopens; only a kill in
-  // the middle of a flush could leave one that does not (then the run starts again and says
-  // so). Either way the table is that of the study that never stopped.
+  // The kill came right after the checkpoint's HDF5 flush: the run continues from it, and the
+  // table is that of the study that never stopped.
   const bool continued = again.str().find("continued from its checkpoint at t = ") != std::string::npos;
-  const bool restarted = again.str().find("the checkpoint could not be continued") != std::string::npos;
-  EXPECT_TRUE(continued != restarted) << again.str();
-  EXPECT_TRUE(continued || again.str().find("cannot reopen HDF5 file") != std::string::npos) << again.str();
+  EXPECT_TRUE(continued) << again.str();
+  EXPECT_EQ(again.str().find("the checkpoint could not be continued"), std::string::npos) << again.str();
   EXPECT_NE(again.str().find("a checkpoint of an interrupted run is in runs/.inflight"), std::string::npos);
   EXPECT_EQ(read_file(dir / "killed" / "results" / "ranking.csv"), read_file(dir / "whole" / "results" / "ranking.csv"));
   EXPECT_TRUE(fs::is_empty(dir / "killed" / "results" / "runs" / ".inflight"));

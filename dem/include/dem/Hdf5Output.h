@@ -39,7 +39,11 @@ class Hdf5Output : public Observer {
   void on_finish(const Simulation& sim) override;
   void on_checkpoint(const Simulation& sim, StateWriter& out) override;
   ErrorText on_restart(const Simulation& sim, StateReader& in) override;
+  // The first write that failed (a full disk, a size limit), or a misuse; empty while all is well.
   const std::string& error() const { return error_; }
+  // Writes what is buffered and closes the file; the first failure of the run's writes or of
+  // the close, naming the file. After it the object writes nothing more.
+  ErrorText close();
 
  private:
   Hdf5Output() = default;
@@ -53,6 +57,7 @@ class Hdf5Output : public Observer {
   void add_series(const std::string& name, const std::string& unit, int columns);
   void add_mesh_shape(const Simulation& sim, std::size_t mesh);
   void flush_series();
+  void note_failure(const std::string& what);
   void write_state(const Simulation& sim, const std::string& group);
   void write_xdmf() const;
   void write_mesh_surfaces(const Simulation& sim);

@@ -13,6 +13,10 @@
 
 namespace plowshare::dem {
 
+// What the engine's arrays take per sphere in a settled bed, for estimates before a large
+// set-up is built (measured 670-672 B at 500 000 spheres: docs/dem-engine.md).
+inline constexpr double kEstimatedBytesPerSphere = 700.0;
+
 // Plain aggregate describing a run; Simulation::create validates it.
 struct SimulationSettings {
   std::vector<Material> materials;

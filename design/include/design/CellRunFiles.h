@@ -34,6 +34,10 @@ void write_run_record(const std::filesystem::path& path, const std::string& inpu
 std::optional<CellRunRecord> read_run_record(const std::filesystem::path& path,
                                              const std::string& input_hash);
 
+// Whether a finished run's HDF5 file opens and holds the groups append_run_results writes last
+// (a file cut short or damaged after its record was written does not).
+bool complete_run_file(const std::filesystem::path& h5_path);
+
 // Appends /metrics (load history, per-revolution metrics, passes) and /force_map (rest-frame
 // blade mesh with the mean force per triangle) to the run's HDF5 file and writes the force
 // map's XDMF beside it. Throws std::runtime_error naming the file.

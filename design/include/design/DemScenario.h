@@ -46,6 +46,9 @@ struct DemScenario {
   dem::RunSchedule schedule;
   std::string output_path;
   unsigned flush_every_samples = 50;
+  // [simulation] max_particles: a lattice fill that would place more is refused before any
+  // memory is taken for it (its count is estimated from the region's volume).
+  double max_particles = 1e7;
   std::string restart_from;  // checkpoint to continue from, empty for a fresh run
   // Pair histories to start from ([[insert]] kind = "lammps_data", pair_histories).
   std::vector<dem::KeyedContact> initial_contacts;

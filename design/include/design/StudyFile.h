@@ -66,6 +66,10 @@ struct FidelitySettings {
   // (tests/dem) and speeds up the box bench, but the cell much less: the law is a small part of
   // its step.
   dem::LawPrecision law_precision = dem::LawPrecision::double_precision;
+  // A cell whose fill would need more spheres than this is refused before its lattice is
+  // built (a clump counts its member spheres): fine grains in a large drum can ask for more
+  // memory than the machine has. Not in the run's hash: it changes no result.
+  double max_spheres = 2e6;
 };
 
 struct PromotionSettings {

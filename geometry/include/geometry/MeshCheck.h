@@ -17,6 +17,7 @@ struct MeshCheckReport {
   std::size_t degenerate_faces = 0;    // repeated vertex, collinear or zero-area triangles
   std::size_t self_intersecting_pairs = 0;
   std::size_t connected_components = 0;
+  std::size_t non_finite_vertices = 0;  // NaN or infinite coordinates: nothing else is checked
   bool self_intersections_checked = false;
   double signed_volume_m3 = 0.0;
   std::vector<std::string> problems;
@@ -29,11 +30,13 @@ struct MeshCheckReport {
     return self_intersections_checked && self_intersecting_pairs == 0;
   }
   bool valid_solid() const {
-    return closed() && two_manifold() && outward_oriented() && self_intersection_free() &&
-           degenerate_faces == 0;
+    return non_finite_vertices == 0 && closed() && two_manifold() && outward_oriented() &&
+           self_intersection_free() && degenerate_faces == 0;
   }
 };
 
+// Every failed check adds a line to `problems`, so a mesh that is not a valid solid always has
+// at least one.
 MeshCheckReport check_mesh(const TriangleMesh& mesh);
 
 }  // namespace plowshare::geometry
