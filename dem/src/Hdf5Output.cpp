@@ -556,7 +556,7 @@ void Hdf5Output::on_finish(const Simulation& sim) {
   write_xdmf();
 }
 
-void Hdf5Output::write_xdmf() const {
+void Hdf5Output::write_xdmf() {
   const std::filesystem::path h5(settings_.path);
   std::filesystem::path xdmf = h5;
   xdmf.replace_extension(".xdmf");
@@ -630,7 +630,10 @@ void Hdf5Output::write_xdmf() const {
   }
   out << " </Domain>\n</Xdmf>\n";
   out.close();
-  std::filesystem::rename(xdmf.string() + ".tmp", xdmf);
+  std::error_code ec;
+  if (!out) note_failure("writing " + xdmf.filename().string() + " failed");
+  else std::filesystem::rename(xdmf.string() + ".tmp", xdmf, ec);
+  if (ec) note_failure("cannot move " + xdmf.filename().string() + " into place (" + ec.message() + ")");
 }
 
 }  // namespace plowshare::dem

@@ -2,6 +2,8 @@
 
 #include <hdf5.h>
 
+#include <filesystem>
+
 #include "Hdf5Attributes.h"
 
 namespace plowshare::dem {
@@ -133,12 +135,18 @@ Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string
   if (rank < 1 || rank > 2) return R::failure(path + ": dataset '" + dataset + "' is not a table of one or two dimensions");
   hsize_t dims[2] = {0, 1};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  // A damaged file may claim any size: no dataset holds more values than its file has bytes.
+  const hssize_t points = H5Sget_simple_extent_npoints(space.get());
+  std::error_code size_error;
+  const auto file_bytes = std::filesystem::file_size(path, size_error);
+  if (points < 0 || size_error || std::uintmax_t(points) > file_bytes)
+    return R::failure(path + ": dataset '" + dataset + "' claims more values than the file holds");
   Hdf5Dataset d;
   const auto slash = dataset.find_last_of('/');
   d.name = slash == std::string::npos ? dataset : dataset.substr(slash + 1);
   d.columns = rank == 2 ? std::size_t(dims[1]) : 1;
   d.unit = string_attribute(ds.get(), "unit").value_or("");
-  const std::size_t count = std::size_t(dims[0]) * (rank == 2 ? std::size_t(dims[1]) : 1);
+  const std::size_t count = std::size_t(points);
   const Hdf5Id type(H5Dget_type(ds.get()), H5Tclose);
   herr_t status = 0;
   if (H5Tget_class(type.get()) == H5T_INTEGER) {
@@ -150,6 +158,14 @@ Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string
   }
   if (status < 0) return R::failure(path + ": cannot read dataset '" + dataset + "'");
   return d;
+}
+
+bool hdf5_has_dataset(const std::string& path, const std::string& dataset) {
+  const QuietHdf5Errors quiet;
+  const Hdf5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok() || H5Lexists(file.get(), dataset.c_str(), H5P_DEFAULT) <= 0) return false;
+  const Hdf5Id ds(H5Dopen2(file.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
+  return ds.ok();
 }
 
 std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,

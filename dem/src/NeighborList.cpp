@@ -7,6 +7,17 @@
 
 namespace plowshare::dem {
 
+namespace {
+
+// Positions beyond 1e300 m (finite, but their differences can overflow) and non-finite ones
+// are off the grid.
+bool on_grid(const Vec3& x) {
+  constexpr double kFarthest_m = 1e300;
+  return std::fabs(x.x) <= kFarthest_m && std::fabs(x.y) <= kFarthest_m && std::fabs(x.z) <= kFarthest_m;
+}
+
+}  // namespace
+
 void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
                            std::vector<std::uint32_t>& order) {
   threads = std::max(1, threads);
@@ -18,9 +29,9 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   if (n == 0) return;
 
   // Minima and maxima are exact in any order: the threads cannot change the grid. A particle
-  // whose position is not finite (a run that blew up) is left out of the grid's extent and put
-  // in its first cell, where it meets nobody: the list stays finite, and the run's own state
-  // check (Simulation::non_finite_state) says what happened instead of the grid growing forever.
+  // off the grid (a run that blew up) is left out of the grid's extent and put in its first
+  // cell, where it meets nobody: the extent stays finite, and the run's own state check
+  // (Simulation::non_finite_state) says what happened instead of the grid growing forever.
   double lo_x = INFINITY, lo_y = INFINITY, lo_z = INFINITY;
   double hi_x = -INFINITY, hi_y = -INFINITY, hi_z = -INFINITY;
   double r_max = 0.0;
@@ -29,7 +40,7 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
     reduction(min : lo_x, lo_y, lo_z) reduction(max : hi_x, hi_y, hi_z, r_max)
   for (long long ii = 0; ii < nn; ++ii) {
     const Vec3& x = p.position[std::size_t(ii)];
-    if (!(std::isfinite(x.x) && std::isfinite(x.y) && std::isfinite(x.z))) continue;
+    if (!on_grid(x)) continue;
     lo_x = std::min(lo_x, x.x);
     lo_y = std::min(lo_y, x.y);
     lo_z = std::min(lo_z, x.z);
@@ -66,7 +77,7 @@ void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
   for (long long ii = 0; ii < nn; ++ii) {
     const std::size_t i = std::size_t(ii);
     const Vec3 d = p.position[i] - lo;
-    if (!(std::isfinite(d.x) && std::isfinite(d.y) && std::isfinite(d.z))) {
+    if (!on_grid(p.position[i])) {
       cell_of_[i] = 0;
       continue;
     }

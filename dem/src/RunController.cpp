@@ -76,20 +76,26 @@ ErrorText RunController::run(Simulation& sim) {
     sim.step();
     for (const auto& inflow : inflows_) inflow.apply(sim);
     const std::uint64_t k = sim.step_count();
+    const bool sample_now = sample && (k % sample == 0 || (fresh && k == 1));
+    const bool snapshot_now = snapshot && k % snapshot == 0;
+    if (checkpoint && k % checkpoint == 0 && checkpoint_due_since == 0) checkpoint_due_since = k;
+    const bool checkpoint_now = checkpoint_due_since > 0 && k < last &&
+                                (sim.list_built_at_this_step() || k - checkpoint_due_since >= checkpoint);
     // A scan of the state now and then, and before anything is written or the run ends: a run
-    // that blew up stops with the step and the particle named, not after hours of NaN.
-    const bool writes = (sample && k % sample == 0) || (snapshot && k % snapshot == 0) ||
-                        (checkpoint && k % checkpoint == 0) || k == last;
+    // that blew up stops with the step and the particle named, not after hours of NaN; and an
+    // observer that can no longer write stops the run at its next write.
+    const bool writes = sample_now || snapshot_now || checkpoint_now || k == last;
     if (writes || k % kStateCheckEverySteps == 0)
       if (auto e = sim.non_finite_state()) return e;
+    if (writes)
+      for (auto* o : observers_)
+        if (auto e = o->failure()) return e;
     for (auto* o : observers_) o->on_step(sim);
-    if (sample && (k % sample == 0 || (fresh && k == 1)))
+    if (sample_now)
       for (auto* o : observers_) o->on_sample(sim);
-    if (snapshot && k % snapshot == 0)
+    if (snapshot_now)
       for (auto* o : observers_) o->on_snapshot(sim);
-    if (checkpoint && k % checkpoint == 0 && checkpoint_due_since == 0) checkpoint_due_since = k;
-    if (checkpoint_due_since > 0 && k < last &&
-        (sim.list_built_at_this_step() || k - checkpoint_due_since >= checkpoint)) {
+    if (checkpoint_now) {
       checkpoint_due_since = 0;
       std::vector<std::string> states;
       for (auto* o : observers_) {
@@ -103,6 +109,8 @@ ErrorText RunController::run(Simulation& sim) {
     }
   }
   for (auto* o : observers_) o->on_finish(sim);
+  for (auto* o : observers_)
+    if (auto e = o->failure()) return e;
   return std::nullopt;
 }
 

@@ -183,7 +183,7 @@ std::optional<CellRunRecord> read_run_record(const fs::path& path, const std::st
 bool complete_run_file(const fs::path& h5_path) {
   for (const char* dataset : {"/metrics/load_history/moment_nm", "/metrics/revolutions/moment_max_nm",
                               "/force_map/mean_force_magnitude_n"})
-    if (!dem::read_hdf5_dataset(h5_path.string(), dataset)) return false;
+    if (!dem::hdf5_has_dataset(h5_path.string(), dataset)) return false;
   return true;
 }
 

@@ -4,6 +4,7 @@
 
 #include "DemScenarioSections.h"
 #include "dem/ClumpTemplate.h"
+#include "dem/HcpLatticeSampler.h"
 
 namespace plowshare::design::scenario {
 
@@ -105,6 +106,9 @@ void parse_clump_insert(const Context& c, const DemScenarioTable& t, DemScenario
     if (t.has("spacing_m") && f.spacing_m < 2.0 * tmpl.bounding_radius_m)
       t.fail("spacing_m", "must be at least the clump's bounding diameter " +
                               std::to_string(2.0 * tmpl.bounding_radius_m) + " m");
+    const double spacing = f.spacing_m > 0.0 ? f.spacing_m : 2.0 * tmpl.bounding_radius_m;
+    refuse_past_max_particles(t, "region", dem::hcp_sites_in(f.region.volume_m3(), spacing) * double(tmpl.members.size()),
+                              s, "an hcp lattice of clumps over this region");
     f.prototype = proto;
     f.seed = seed;
     s.clump_lattice_fills.push_back(f);
@@ -122,6 +126,10 @@ void parse_clump_insert(const Context& c, const DemScenarioTable& t, DemScenario
     f.fill.min_gap_m = t.non_negative_or("min_gap_m", 0.0);
     f.fill.seed = seed;
     f.fill.density_kg_m3 = s.simulation.materials[ref.material].density_kg_m3;
+    const double clumps = f.fill.target_count > 0 ? double(f.fill.target_count)
+                                                  : f.fill.target_mass_kg / (tmpl.volume_m3 * f.fill.density_kg_m3);
+    refuse_past_max_particles(t, f.fill.target_count > 0 ? "count" : "mass_kg", clumps * double(tmpl.members.size()), s,
+                              "this random fill of clumps");
     f.fill.velocity_m_s = proto.velocity_m_s;
     f.prototype = proto;
     f.location = t.location();

@@ -158,8 +158,19 @@ int run_dem_scenario_file(const std::string& scenario_path, const std::string& o
     if (fs::exists(kept)) err << "  what it wrote until then: " << kept.string() << "\n";
     return 1;
   }
-  for (const auto& entry : fs::directory_iterator(staging)) fs::rename(entry.path(), folder / entry.path().filename());
-  fs::remove_all(staging);
+  // The results file first, its XDMF view after it: a view never points at a missing file.
+  fs::path staged_xdmf = staged_h5;
+  staged_xdmf.replace_extension(".xdmf");
+  for (const fs::path& staged : {staged_h5, staged_xdmf}) {
+    if (!fs::exists(staged, ec)) continue;
+    fs::rename(staged, folder / staged.filename(), ec);
+    if (ec) {
+      err << scenario_path << ": output.file: cannot move " << staged.filename().string() << " into "
+          << folder.string() << " (" << ec.message() << "); the finished run is in " << staging.string() << "\n";
+      return 1;
+    }
+  }
+  fs::remove_all(staging, ec);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log << "dem: done, " << sim.step_count() << " steps, " << sim.particles().size()
       << " particles, " << secs << " s wall\n";

@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <sstream>
 #include <unordered_map>
 
 #include "dem/ContactModelRegistry.h"
+#include "dem/HcpLatticeSampler.h"
 #include "dem/LammpsDataFile.h"
 #include "dem/LiggghtsPairHistories.h"
 #include "geometry/GeometryError.h"
@@ -257,6 +259,16 @@ void add_pair_histories(const DemScenarioTable& t, const std::string& path,
   }
 }
 
+void refuse_past_max_particles(const DemScenarioTable& t, std::string_view key, double spheres, const DemScenario& s,
+                               const std::string& what) {
+  if (!(spheres > s.max_particles)) return;
+  std::ostringstream m;
+  m << what << " places about " << spheres << " spheres (about " << spheres * 1e-9 * dem::kEstimatedBytesPerSphere
+    << " GB), more than [simulation] max_particles = " << s.max_particles
+    << "; raise that key to run it, or place fewer, larger grains";
+  t.fail(key, m.str());
+}
+
 void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index) {
   if (t.has("clump_template")) {
     if (t.has("template")) t.fail("clump_template", "give either template or clump_template");
@@ -278,15 +290,8 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
     f.region = parse_region(t, "region");
     f.spacing_m = t.has("spacing_m") ? t.positive("spacing_m") : 2.0 * tp.max_radius_m;
     if (f.spacing_m < 2.0 * tp.max_radius_m) t.fail("spacing_m", "must be at least the diameter");
-    // A close packing of spacing d holds sqrt(2) / d^3 sites per unit volume.
-    const double sites = f.region.volume_m3() * std::sqrt(2.0) / (f.spacing_m * f.spacing_m * f.spacing_m);
-    if (sites > s.max_particles) {
-      std::ostringstream m;
-      m << "an hcp lattice of spacing " << f.spacing_m << " m over this region places about " << sites
-        << " particles (about " << sites * 1e-9 * dem::kEstimatedBytesPerSphere << " GB), more than [simulation] max_particles = "
-        << s.max_particles << "; raise that key to run it, or coarsen the lattice";
-      t.fail("region", m.str());
-    }
+    refuse_past_max_particles(t, "region", dem::hcp_sites_in(f.region.volume_m3(), f.spacing_m), s,
+                              "an hcp lattice of spacing " + std::to_string(f.spacing_m) + " m over this region");
     f.particle.radius_m = tp.max_radius_m;
     f.particle.material = tp.material;
     f.particle.velocity_m_s = velocity;
@@ -311,6 +316,10 @@ void parse_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, s
     f.min_gap_m = t.non_negative_or("min_gap_m", 0.0);
     f.seed = std::uint64_t(t.integer_or("seed", std::int64_t(index) + 1));
     f.density_kg_m3 = s.simulation.materials[tp.material].density_kg_m3;
+    const double smallest_sphere_kg = 4.0 / 3.0 * std::numbers::pi * std::pow(tp.min_radius_m, 3) * f.density_kg_m3;
+    refuse_past_max_particles(t, f.target_count > 0 ? "count" : "mass_kg",
+                              f.target_count > 0 ? double(f.target_count) : f.target_mass_kg / smallest_sphere_kg, s,
+                              "this random fill");
     s.random_fills.push_back(f);
     s.random_fill_locations.push_back(t.location());
   } else if (kind == "lammps_data") {

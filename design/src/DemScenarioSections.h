@@ -45,4 +45,9 @@ void parse_clump_template(Context& c, const DemScenarioTable& t, DemScenario& s)
 void parse_clump(const Context& c, const DemScenarioTable& t, DemScenario& s);
 void parse_clump_insert(const Context& c, const DemScenarioTable& t, DemScenario& s, std::size_t index);
 
+// Refuses, at `key`, a fill that would place more spheres than [simulation] max_particles,
+// naming the estimate and its memory, before any memory is taken for it.
+void refuse_past_max_particles(const DemScenarioTable& t, std::string_view key, double spheres, const DemScenario& s,
+                               const std::string& what);
+
 }  // namespace plowshare::design::scenario

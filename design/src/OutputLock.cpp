@@ -19,6 +19,11 @@ std::optional<OutputLock> OutputLock::acquire(const fs::path& lock_file, std::st
     return std::nullopt;
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK) {
+      why_not = lock_file.string() + ": cannot lock (" + std::strerror(errno) + ")";
+      ::close(fd);
+      return std::nullopt;
+    }
     char pid[32] = {};
     const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
     why_not = lock_file.parent_path().string() + " is in use by another design-study" +

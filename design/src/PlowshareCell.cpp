@@ -174,10 +174,10 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   }
 
   // Before any memory is taken for them: the spheres of the fill, and the lattice they are
-  // drawn from (a close packing of spacing d holds sqrt(2) / d^3 sites per unit volume).
+  // drawn from.
   const double spheres = double(wanted) * double(clumped ? clump->members.size() : 1);
-  const double lattice_spacing = 2.0 * grain_radius * kLatticeGap;
-  const double lattice_sites = drum_volume * std::sqrt(2.0) / (lattice_spacing * lattice_spacing * lattice_spacing);
+  const double spacing = 2.0 * grain_radius * kLatticeGap;
+  const double lattice_sites = dem::hcp_sites_in(drum_volume, spacing);
   if (spheres > in.fidelity.max_spheres || lattice_sites > 10.0 * in.fidelity.max_spheres) {
     std::ostringstream m;
     m << "fidelity.particle_radius_m = " << r << " m: the cell would hold about " << spheres
@@ -194,7 +194,6 @@ PlowshareCell build_plowshare_cell(const geometry::TriangleMesh& blade, const Pl
   region.axis_direction = drum.axis_direction;
   region.radius_m = cell.drum_radius_m;
   region.length_m = cell.drum_length_m;
-  const double spacing = 2.0 * grain_radius * kLatticeGap;
   std::vector<Vec3> sites = dem::hcp_lattice(region, spacing, grain_radius * kLatticeGap);
   auto geometry = dem::MeshWallGeometry::create(wall, 4.0 * grain_radius);
   if (!geometry) throw std::invalid_argument("design: " + geometry.error());

@@ -311,7 +311,9 @@ CellRunRecord run_cell(const PlowshareCell& cell, const CellRunSettings& rs, boo
     if (continuing && sim.step_count() == first_step) throw ContinuationRefused(*e);
     throw std::runtime_error(*e);
   }
-  if (output && !output->error().empty()) throw std::runtime_error(output->error());
+  // Closed and judged here: the results appended to it next need a complete file.
+  if (output)
+    if (auto e = output->close()) throw std::runtime_error(*e);
   rec.steps = sim.step_count();
   rec.wall_s = measurement.total_wall_s();
   rec.particle_steps_per_s = rec.wall_s > 0.0 ? double(rec.steps) * double(rec.particles) / rec.wall_s : 0.0;

@@ -247,8 +247,8 @@ void refuse_impossible_vertices(const TriangleMesh& soup, const fs::path& path) 
     if (finite && std::max({std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}) <= kLargestCoordinate_m) continue;
     std::ostringstream s;
     s << path.string() << ": vertex " << k << " is (" << v.x << ", " << v.y << ", " << v.z << "): "
-      << (finite ? "farther than 1e6 from the origin" : "not a finite number")
-      << "; expected coordinates in metres of a mesh near the origin";
+      << (finite ? "a coordinate beyond +-1e6" : "not a finite number")
+      << "; expected finite coordinates in metres, each within +-1e6";
     throw GeometryError(s.str());
   }
 }

@@ -64,18 +64,20 @@ void write_patch_ply(const TriangleMesh& mesh, const std::filesystem::path& path
           << (labelled ? mesh.face_patch[f] : 0) << '\n';
     }
   }
+  errno = 0;
   out.close();  // the last buffer's write fails here when the disk is full
-  if (!out) fail(path, std::string("writing failed: ") + std::strerror(errno));
+  if (!out) fail(path, std::string("writing failed: ") + (errno ? std::strerror(errno) : "the stream failed"));
 }
 
 void require_complete_ply_header(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  std::string head(65536, '\0');
+  // Our own writer puts one comment line per patch in the header: 4 MB holds 65 536 of them.
+  std::string head(std::size_t(4) << 20, '\0');
   in.read(head.data(), std::streamsize(head.size()));
   head.resize(std::size_t(in.gcount()));
   if (head.rfind("ply", 0) != 0) fail(path, "not a PLY file: it does not start with 'ply'");
   if (head.find("\nend_header") == std::string::npos)
-    fail(path, "PLY header has no end_header line in its first 64 kB: cut short or not a PLY file");
+    fail(path, "PLY header has no end_header line in its first 4 MB: cut short or not a PLY file");
 }
 
 bool is_patch_ply(const std::filesystem::path& path) {
@@ -128,7 +130,11 @@ TriangleMesh read_patch_ply(const std::filesystem::path& path) {
   // The counts against what the file holds, before anything is sized by them: each vertex and
   // face takes at least this many bytes (binary: 3 doubles; a count byte, 3 indices, a patch;
   // ASCII: "0 0 0\n" and "3 0 0 0 0\n").
-  const std::uintmax_t body = std::filesystem::file_size(path) - std::uintmax_t(in.tellg());
+  std::error_code size_error;
+  const std::uintmax_t size = std::filesystem::file_size(path, size_error);
+  const std::streamoff header_end = in.tellg();
+  if (size_error || header_end < 0) fail(path, "cannot tell the file's size");
+  const std::uintmax_t body = size - std::uintmax_t(header_end);
   const double needed = binary ? 24.0 * double(vertex_count) + 15.0 * double(face_count)
                                : 6.0 * double(vertex_count) + 10.0 * double(face_count);
   if (needed > double(body))

@@ -11,7 +11,7 @@ namespace plowshare::geometry::detail {
 
 void write_patch_ply(const TriangleMesh& mesh, const std::filesystem::path& path, bool binary);
 // Throws GeometryError naming the file unless it starts with "ply" and has an end_header line
-// within its first 64 kB: any PLY file, before a reader trusts its header.
+// within its first 4 MB: any PLY file, before a reader trusts its header.
 void require_complete_ply_header(const std::filesystem::path& path);
 // True when the file's header is plowshare's layout.
 bool is_patch_ply(const std::filesystem::path& path);

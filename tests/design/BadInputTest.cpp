@@ -4,6 +4,8 @@
 // hang, a NaN reported as done, or a complete earlier file lost.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -22,7 +24,8 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path empty_folder(const char* name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  // The process id keeps two build trees testing at once apart.
+  const fs::path dir = fs::temp_directory_path() / (std::string(name) + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

@@ -5,6 +5,8 @@
 // also runs under the sanitizers, the Slow set is larger.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -151,7 +153,7 @@ struct FuzzTally {
 };
 
 FuzzTally fuzz_every_kind(const char* folder, int cases_per_kind, std::uint64_t seed) {
-  const fs::path dir = fs::temp_directory_path() / folder;
+  const fs::path dir = fs::temp_directory_path() / (std::string(folder) + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::vector<InputKind> kinds = {

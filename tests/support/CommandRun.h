@@ -10,7 +10,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -62,10 +64,11 @@ inline CommandOutcome run_design_study(const std::vector<std::string>& args, con
     dup2(null, 0);
     dup2(out, 1);
     dup2(err, 2);
+    close(null), close(out), close(err);
     if (limits.file_size_bytes >= 0) {
       signal(SIGXFSZ, SIG_IGN);
-      // The output files themselves are already open; the limit applies to what the command
-      // writes from here on (its own log lines too, which are small).
+      // The limit applies to every file the command writes, its stdout and stderr files too:
+      // the tests' limits are far above what a command says there.
       const rlimit r{rlim_t(limits.file_size_bytes), rlim_t(limits.file_size_bytes)};
       setrlimit(RLIMIT_FSIZE, &r);
     }
@@ -73,6 +76,10 @@ inline CommandOutcome run_design_study(const std::vector<std::string>& args, con
     _exit(127);
   }
   CommandOutcome o;
+  if (child < 0) {
+    o.err = "fork failed: " + std::string(std::strerror(errno));
+    return o;  // neither exited nor signalled: every expectation on it fails
+  }
   int status = 0;
   const auto started = std::chrono::steady_clock::now();
   for (;;) {

@@ -41,6 +41,10 @@ class Hdf5Output : public Observer {
   ErrorText on_restart(const Simulation& sim, StateReader& in) override;
   // The first write that failed (a full disk, a size limit), or a misuse; empty while all is well.
   const std::string& error() const { return error_; }
+  ErrorText failure() const override {
+    if (error_.empty()) return std::nullopt;
+    return error_;
+  }
   // Writes what is buffered and closes the file; the first failure of the run's writes or of
   // the close, naming the file. After it the object writes nothing more.
   ErrorText close();
@@ -59,7 +63,7 @@ class Hdf5Output : public Observer {
   void flush_series();
   void note_failure(const std::string& what);
   void write_state(const Simulation& sim, const std::string& group);
-  void write_xdmf() const;
+  void write_xdmf();
   void write_mesh_surfaces(const Simulation& sim);
   void write_force_maps(const Simulation& sim, std::int64_t group, bool whole_run);
 

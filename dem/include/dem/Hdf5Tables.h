@@ -31,6 +31,9 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
 // naming the file and the dataset, when either is missing or unreadable.
 Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string& dataset);
 
+// Whether the file opens and holds that dataset (nothing is read).
+bool hdf5_has_dataset(const std::string& path, const std::string& dataset);
+
 // A string attribute of a group or dataset; nothing when it is missing or not a string.
 std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
                                                       const std::string& attribute);

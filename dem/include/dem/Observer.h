@@ -27,6 +27,9 @@ class Observer {
     on_start(sim);
     return std::nullopt;
   }
+  // A failure that makes going on pointless (an output that can no longer be written): the
+  // run stops with it at the next sample, snapshot or checkpoint.
+  virtual ErrorText failure() const { return std::nullopt; }
 };
 
 }  // namespace plowshare::dem

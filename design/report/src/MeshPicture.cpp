@@ -88,6 +88,7 @@ std::string mesh_picture_svg(const MeshPicture& p) {
     for (std::size_t t = 0; t < p.triangles.size(); ++t) {
       const auto& tri = p.triangles[t];
       depth[t] = dot(p.vertices[tri[0]], into) + dot(p.vertices[tri[1]], into) + dot(p.vertices[tri[2]], into);
+      if (!std::isfinite(depth[t])) depth[t] = 0.0;  // a damaged vertex: drawn (flat), never sorted as NaN
     }
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth[a] > depth[b]; });
     for (std::size_t t : order) {

@@ -17,9 +17,11 @@ constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", 
 
 std::string colour_of(std::size_t k) { return kPalette[k % (sizeof kPalette / sizeof *kPalette)]; }
 
-// An id for the design's section: letters, digits, '-' and '_' kept, the rest '_'.
-std::string anchor(const std::string& name) {
-  std::string a = "design-";
+// An id for the design's section: its place in the study (names are unique, but "a.b" and
+// "a_b" would map alike), then the name's letters, digits, '-' and '_', the rest '_'.
+std::string anchor(const DesignReport& d) {
+  std::string a = "design-" + std::to_string(d.study_index) + "-";
+  const std::string& name = d.name;
   for (char c : name) a += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
   return a;
 }
@@ -73,7 +75,7 @@ void ranking_section(std::ostringstream& h, const StudyReportData& s) {
   h << "<th>axial displacement per pass<br>mm</th></tr></thead><tbody>\n";
   for (const auto& d : s.designs) {
     h << "<tr data-design=\"" << escape_xml(d.name) << "\"><td>" << (d.pareto_rank ? std::to_string(*d.pareto_rank) : "-")
-      << "</td><td><a href=\"#" << anchor(d.name) << "\">" << escape_xml(d.name) << "</a></td><td>"
+      << "</td><td><a href=\"#" << anchor(d) << "\">" << escape_xml(d.name) << "</a></td><td>"
       << (d.promoted ? "yes" : "") << "</td>";
     if (!d.simulated) {
       h << "<td colspan=\"" << std::size(kRankingColumns) + 1 << "\" class=\"note\">" << escape_xml(d.status) << "</td></tr>\n";
@@ -157,7 +159,7 @@ std::string revolution_header(const std::string& column) {
 }
 
 void design_section(std::ostringstream& h, const DesignReport& d, const std::string& colour) {
-  h << "<section class=\"design\" id=\"" << anchor(d.name) << "\" data-design=\"" << escape_xml(d.name) << "\">\n<h2>"
+  h << "<section class=\"design\" id=\"" << anchor(d) << "\" data-design=\"" << escape_xml(d.name) << "\">\n<h2>"
     << escape_xml(d.name) << (d.promoted ? " <span class=\"badge\">promoted</span>" : "") << "</h2>\n";
   table_rows(h, d.facts);
   if (!d.simulated) {

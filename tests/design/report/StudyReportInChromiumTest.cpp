@@ -5,6 +5,8 @@
 // means something. Skipped, saying why, only where Chromium is not installed or cannot start.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -130,7 +132,7 @@ set = { sweep_angle_deg = 40.0 }
 TEST(StudyReportInChromium, ASmallStudysReportRendersWithEveryDesignAndNoConsoleMessage) {
   if (!fs::exists(chromium_path()))
     GTEST_SKIP() << "Chromium is not installed at " << chromium_path() << " (bash scripts/setup.sh installs it)";
-  const fs::path dir = fs::temp_directory_path() / "plowshare-report-in-chromium";
+  const fs::path dir = fs::temp_directory_path() / ("plowshare-report-in-chromium-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "study.toml") << kSmallStudy;

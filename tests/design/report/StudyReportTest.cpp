@@ -3,6 +3,8 @@
 // study's are each said, not a crash.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <hdf5.h>
 
 #include <cmath>
@@ -23,7 +25,7 @@ using nlohmann::json;
 namespace {
 
 fs::path empty_folder(const char* name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = fs::temp_directory_path() / (std::string(name) + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "runs");
   return dir;
