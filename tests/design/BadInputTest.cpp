@@ -4,8 +4,6 @@
 // hang, a NaN reported as done, or a complete earlier file lost.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -14,29 +12,19 @@
 #include <sstream>
 
 #include "../support/CommandRun.h"
+#include "../support/SmallCases.h"
 #include "design/OutputLock.h"
 
 using plowshare::test::CommandLimits;
 using plowshare::test::CommandOutcome;
+using plowshare::test::drop_scenario_toml;
+using plowshare::test::file_text;
+using plowshare::test::fresh_folder;
 using plowshare::test::run_design_study;
+using plowshare::test::small_study_toml;
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path empty_folder(const char* name) {
-  // The process id keeps two build trees testing at once apart.
-  const fs::path dir = fs::temp_directory_path() / (std::string(name) + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
@@ -66,34 +54,7 @@ void write_tetrahedron_stl(const fs::path& path, float ax, float ay, float az) {
   }
 }
 
-constexpr const char* kDrop = R"([simulation]
-duration_s = 0.02
-time_step_s = 1e-5
-gravity_m_s2 = [0.0, 0.0, -9.81]
-[[material]]
-name = "soda"
-youngs_modulus_pa = 5.2e5
-density_kg_m3 = 2200
-restitution = 0.5
-friction = 0.77
-rolling_resistance = 0.3
-[[template]]
-name = "grain"
-material = "soda"
-radius_m = 0.002
-[[particle]]
-template = "grain"
-position_m = [0.0, 0.0, 0.003]
-[[wall]]
-name = "floor"
-kind = "plane"
-material = "soda"
-point_m = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-[output]
-sample_every_s = 0.001
-checkpoint_every_s = 0.005
-)";
+const std::string kDrop = drop_scenario_toml("0.02", "checkpoint_every_s = 0.005\n");
 
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -102,28 +63,12 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-constexpr const char* kStudy = R"([study]
-name = "bad"
-output_folder = "results"
-threads = 1
-[material]
-library = "baking_soda"
-[cell]
-shaft_acceleration_rad_s2 = 188.5
-[fidelity]
-particle_radius_m = 0.02
-duration_s = 0.65
-revolutions_averaged = 1
-output_interval_s = 0.002
-snapshot_interval_s = 0.02
-[[design]]
-preset = "original"
-)";
+const std::string kStudy = small_study_toml("bad", "[[design]]\npreset = \"original\"\n");
 
 }  // namespace
 
 TEST(BadInput, MeshesWithNonFiniteOrImpossibleValuesAreRefusedByName) {
-  const fs::path dir = empty_folder("plowshare-bad-meshes");
+  const fs::path dir = fresh_folder("plowshare-bad-meshes");
   write_tetrahedron_stl(dir / "inf.stl", 0, 0, std::numeric_limits<float>::infinity());
   write_tetrahedron_stl(dir / "nan.stl", 0, 0, std::numeric_limits<float>::quiet_NaN());
   std::ofstream(dir / "huge.ply") << "ply\nformat ascii 1.0\ncomment plowshare patch 0 left_face\n"
@@ -141,13 +86,13 @@ TEST(BadInput, MeshesWithNonFiniteOrImpossibleValuesAreRefusedByName) {
   // The same file as a study's design and as a scenario's mesh wall.
   std::ofstream(dir / "study.toml") << replaced(kStudy, "preset = \"original\"", "mesh = \"inf.stl\"");
   expect_refused(run_design_study({"study.toml", "--designs-only"}, dir), 2, {"inf.stl", "not a finite number"});
-  std::ofstream(dir / "mesh.toml") << std::string(kDrop) +
+  std::ofstream(dir / "mesh.toml") << kDrop +
                                           "[[mesh]]\nname = \"blade\"\nmaterial = \"soda\"\nfile = \"inf.stl\"\n";
   expect_refused(run_design_study({"dem", "mesh.toml", "--out", "m.h5"}, dir), 2, {"inf.stl", "not a finite number"});
 }
 
 TEST(BadInput, ScenarioValuesOutOfTheirPhysicalRangeAreRefusedWithTheKey) {
-  const fs::path dir = empty_folder("plowshare-bad-values");
+  const fs::path dir = fresh_folder("plowshare-bad-values");
   const std::pair<std::string, std::string> cases[] = {
       {"-9.81]", "-1e308]"},
       {"time_step_s = 1e-5", "time_step_s = 1.0"},
@@ -163,7 +108,7 @@ TEST(BadInput, ScenarioValuesOutOfTheirPhysicalRangeAreRefusedWithTheKey) {
     EXPECT_FALSE(fs::exists(dir / "s.h5")) << keys[k];
   }
   // A particle outside a closed box.
-  std::ofstream(dir / "box.toml") << std::string(kDrop) +
+  std::ofstream(dir / "box.toml") << kDrop +
                                          "[[wall]]\nname = \"bin\"\nkind = \"box\"\nmaterial = \"soda\"\n"
                                          "min_m = [-0.1, -0.1, 0.01]\nmax_m = [0.1, 0.1, 0.2]\n";
   expect_refused(run_design_study({"dem", "box.toml", "--out", "box.h5"}, dir), 2,
@@ -172,18 +117,18 @@ TEST(BadInput, ScenarioValuesOutOfTheirPhysicalRangeAreRefusedWithTheKey) {
   fs::create_directories(dir / "folder.toml");
   expect_refused(run_design_study({"dem", "folder.toml"}, dir), 2, {"folder.toml", "is a folder"});
   // A lattice that would need the machine's memory, and a study cell of too fine a grain.
-  std::ofstream(dir / "big.toml") << std::string(kDrop) +
+  std::ofstream(dir / "big.toml") << kDrop +
                                          "[[insert]]\nkind = \"hcp\"\ntemplate = \"grain\"\n"
                                          "region = { shape = \"box\", min_m = [-50, -50, 0.01], max_m = [50, 50, 100] }\n";
   expect_refused(run_design_study({"dem", "big.toml", "--out", "b.h5"}, dir), 2, {"big.toml:", "max_particles"});
   std::ofstream(dir / "fine.toml") << replaced(kStudy, "particle_radius_m = 0.02", "particle_radius_m = 0.0001");
   expect_refused(run_design_study({"fine.toml"}, dir), 2, {"fidelity.max_spheres", "spheres"});
   std::ofstream(dir / "dots.toml") << replaced(kStudy, "name = \"bad\"", "name = \"..\"");
-  expect_refused(run_design_study({"dots.toml", "--designs-only"}, dir), 2, {"dots.toml:2", "study.name"});
+  expect_refused(run_design_study({"dots.toml", "--designs-only"}, dir), 2, {"dots.toml:3", "study.name"});
 }
 
 TEST(BadInput, OutputsThatCannotBeWrittenAreRefusedByPath) {
-  const fs::path dir = empty_folder("plowshare-bad-outputs");
+  const fs::path dir = fresh_folder("plowshare-bad-outputs");
   std::ofstream(dir / "a-file") << "not a folder";
   std::ofstream(dir / "study.toml") << kStudy;
   expect_refused(run_design_study({"study.toml", "--out", "a-file", "--designs-only"}, dir), 2,
@@ -197,7 +142,7 @@ TEST(BadInput, OutputsThatCannotBeWrittenAreRefusedByPath) {
 }
 
 TEST(BadInput, AFullDiskIsAClearErrorAndLeavesNoHalfWrittenFile) {
-  const fs::path dir = empty_folder("plowshare-bad-full-disk");
+  const fs::path dir = fresh_folder("plowshare-bad-full-disk");
   CommandLimits full;
   full.file_size_bytes = 20000;  // a few kB: every mesh and run file below is larger
   for (const char* name : {"blade.stl", "blade.ply", "blade.obj"}) {
@@ -227,7 +172,7 @@ TEST(BadInput, AFullDiskIsAClearErrorAndLeavesNoHalfWrittenFile) {
   std::ofstream(dir / "drop.toml") << replaced(kDrop, "duration_s = 0.02", "duration_s = 0.2");
   const CommandOutcome first = run_design_study({"dem", "drop.toml", "--out", "drop.h5"}, dir);
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const std::string complete = read_file(dir / "drop.h5");
+  const std::string complete = file_text(dir / "drop.h5");
   CommandLimits small;
   small.file_size_bytes = 60000;
   const CommandOutcome failed = run_design_study({"dem", "drop.toml", "--out", "drop.h5"}, dir, small);
@@ -235,30 +180,30 @@ TEST(BadInput, AFullDiskIsAClearErrorAndLeavesNoHalfWrittenFile) {
   EXPECT_EQ(failed.exit_code, 1) << failed.err << failed.out;
   EXPECT_TRUE(has(failed.err, "the run failed")) << failed.err;
   EXPECT_FALSE(has(failed.out, "done")) << failed.out;
-  EXPECT_EQ(read_file(dir / "drop.h5"), complete);
+  EXPECT_EQ(file_text(dir / "drop.h5"), complete);
 }
 
 TEST(BadInput, AKilledOrConcurrentDemRunNeverTouchesTheCompleteFile) {
-  const fs::path dir = empty_folder("plowshare-bad-killed-dem");
+  const fs::path dir = fresh_folder("plowshare-bad-killed-dem");
   std::ofstream(dir / "drop.toml") << kDrop;
   ASSERT_EQ(run_design_study({"dem", "drop.toml", "--out", "drop.h5"}, dir).exit_code, 0);
-  const std::string complete = read_file(dir / "drop.h5");
+  const std::string complete = file_text(dir / "drop.h5");
   ASSERT_FALSE(complete.empty());
   CommandLimits kill;
   kill.environment = {"PLOWSHARE_FAULT_KILL_AFTER_CHECKPOINT=1"};
   const CommandOutcome killed = run_design_study({"dem", "drop.toml", "--out", "drop.h5"}, dir, kill);
   EXPECT_EQ(killed.signal, SIGKILL) << killed.err;
-  EXPECT_EQ(read_file(dir / "drop.h5"), complete);
+  EXPECT_EQ(file_text(dir / "drop.h5"), complete);
   // A second instance on the same output while the first holds it.
   std::string why;
   const auto first = plowshare::design::OutputLock::acquire(dir / ".drop.h5.lock", why);
   ASSERT_TRUE(first) << why;
   expect_refused(run_design_study({"dem", "drop.toml", "--out", "drop.h5"}, dir), 2, {"in use by another design-study"});
-  EXPECT_EQ(read_file(dir / "drop.h5"), complete);
+  EXPECT_EQ(file_text(dir / "drop.h5"), complete);
 }
 
 TEST(BadInput, AStudyFolderServesOneStudyAtATimeAndADamagedRunIsDoneAgain) {
-  const fs::path dir = empty_folder("plowshare-bad-study-folder");
+  const fs::path dir = fresh_folder("plowshare-bad-study-folder");
   std::ofstream(dir / "study.toml") << kStudy;
   ASSERT_EQ(run_design_study({"study.toml"}, dir).exit_code, 0);
   {

@@ -5,8 +5,6 @@
 // also runs under the sanitizers, the Slow set is larger.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +13,7 @@
 #include <sstream>
 
 #include "../support/CommandRun.h"
+#include "../support/SmallCases.h"
 
 using plowshare::test::CommandLimits;
 using plowshare::test::CommandOutcome;
@@ -85,34 +84,6 @@ set = { sweep_angle_deg = 40.0 }
 objectives = [ { metric = "lateral_force_at_bottom_n", goal = "maximize" } ]
 )";
 
-constexpr const char* kScenario = R"([simulation]
-duration_s = 0.005
-time_step_s = 1e-5
-gravity_m_s2 = [0.0, 0.0, -9.81]
-[[material]]
-name = "soda"
-youngs_modulus_pa = 5.2e5
-density_kg_m3 = 2200
-restitution = 0.5
-friction = 0.77
-rolling_resistance = 0.3
-[[template]]
-name = "grain"
-material = "soda"
-radius_m = 0.002
-[[particle]]
-template = "grain"
-position_m = [0.0, 0.0, 0.003]
-velocity_m_s = [0.1, 0.0, -0.2]
-[[wall]]
-name = "floor"
-kind = "plane"
-material = "soda"
-point_m = [0.0, 0.0, 0.0]
-normal = [0.0, 0.0, 1.0]
-[output]
-sample_every_s = 0.001
-)";
 
 struct InputKind {
   const char* file;
@@ -153,16 +124,14 @@ struct FuzzTally {
 };
 
 FuzzTally fuzz_every_kind(const char* folder, int cases_per_kind, std::uint64_t seed) {
-  const fs::path dir = fs::temp_directory_path() / (std::string(folder) + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = plowshare::test::fresh_folder(folder);
   const std::vector<InputKind> kinds = {
       {"m.stl", tetrahedron_stl(), false, {"inspect", "m.stl"}},
       {"m.ply", tetrahedron_ply(false), true, {"inspect", "m.ply"}},
       {"b.ply", tetrahedron_ply(true), false, {"inspect", "b.ply"}},
       {"m.obj", kObj, true, {"inspect", "m.obj"}},
       {"study.toml", kStudy, true, {"study.toml", "--designs-only", "--out", "study-out"}},
-      {"scenario.toml", kScenario, true, {"dem", "scenario.toml", "--out", "scenario.h5"}},
+      {"scenario.toml", plowshare::test::drop_scenario_toml("0.005"), true, {"dem", "scenario.toml", "--out", "scenario.h5"}},
   };
   FuzzTally tally;
   std::mt19937_64 rng(seed);

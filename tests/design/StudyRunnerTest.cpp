@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "../support/Hdf5Reading.h"
+#include "../support/SmallCases.h"
 #include "design/StudyRunner.h"
 #include "geometry/MeshIO.h"
 #include "geometry/Primitives.h"
@@ -57,28 +58,8 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 using plowshare::test::h5_has;
 
-// Two presets in the paper's drum with 20 mm grains (about 420) and a 0.1 s ramp: one
-// revolution after the ramp in about a second of compute.
-constexpr const char* kTinyStudy = R"(
-[study]
-name = "tiny-run"
-output_folder = "results"
-threads = 1
-[material]
-library = "baking_soda"
-[cell]
-shaft_acceleration_rad_s2 = 188.5
-[fidelity]
-particle_radius_m = 0.02
-duration_s = 0.65
-revolutions_averaged = 1
-output_interval_s = 0.002
-snapshot_interval_s = 0.02
-[[design]]
-preset = "original"
-[[design]]
-preset = "variant2"
-)";
+const std::string kTinyStudy =
+    plowshare::test::small_study_toml("tiny-run", "[[design]]\npreset = \"original\"\n[[design]]\npreset = \"variant2\"\n");
 
 }  // namespace
 

@@ -10,7 +10,18 @@ namespace plowshare::design::mixer {
 
 using dem::Vec3;
 
-LaceyResult lacey_index(const std::vector<MixingGrain>& grains, const MixingChamber& chamber, double voxel_size_m) {
+dem::Region mixing_chamber(const Vec3& axis_start_m, const Vec3& axis_direction, double radius_m, double length_m) {
+  dem::Region r;
+  r.shape = dem::Region::Shape::cylinder;
+  r.axis_start_m = axis_start_m;
+  r.axis_direction = axis_direction;
+  r.radius_m = radius_m;
+  r.length_m = length_m;
+  return r;
+}
+
+LaceyResult lacey_index(const std::vector<MixingGrain>& grains, const dem::Region& chamber, double voxel_size_m) {
+  if (auto e = chamber.validate()) throw std::invalid_argument("Lacey index: the chamber: " + *e);
   if (!(voxel_size_m > 0.0) || !std::isfinite(voxel_size_m))
     throw std::invalid_argument("Lacey index: the voxel size must be > 0 m (got " + std::to_string(voxel_size_m) + ")");
   LaceyResult r;
@@ -56,7 +67,7 @@ LaceyResult lacey_index(const std::vector<MixingGrain>& grains, const MixingCham
   return r;
 }
 
-LaceyResult shuffled_lacey_floor(std::vector<MixingGrain> grains, const MixingChamber& chamber, double voxel_size_m,
+LaceyResult shuffled_lacey_floor(std::vector<MixingGrain> grains, const dem::Region& chamber, double voxel_size_m,
                                  std::uint64_t seed) {
   // Among the grains in the chamber, each position takes another grain's volume and label, so
   // that the chamber's composition and phi_m stay as they are.

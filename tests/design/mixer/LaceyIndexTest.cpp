@@ -18,21 +18,14 @@ namespace {
 
 // A drum along +y from the origin, 0.25 m in radius and 0.4 m long: its box starts at
 // (-0.25, 0, -0.25), so 50 mm voxels have edges at -0.25, -0.20, ... in x and z.
-MixingChamber drum() {
-  MixingChamber c;
-  c.axis_start_m = {0, 0, 0};
-  c.axis_direction = {0, 1, 0};
-  c.radius_m = 0.25;
-  c.length_m = 0.4;
-  return c;
-}
+plowshare::dem::Region drum() { return mixing_chamber({0, 0, 0}, {0, 1, 0}, 0.25, 0.4); }
 
 // One grain at every point of a lattice of spacing h inside the drum, offset half a step so
 // that no grain sits on a voxel face; `reference(x)` picks its component.
 template <typename Pick>
 std::vector<MixingGrain> lattice(double h, Pick reference) {
   std::vector<MixingGrain> g;
-  const MixingChamber c = drum();
+  const auto c = drum();
   for (double x = -0.25 + 0.5 * h; x < 0.25; x += h)
     for (double y = 0.5 * h; y < 0.4; y += h)
       for (double z = -0.25 + 0.5 * h; z < 0.25; z += h) {
@@ -76,7 +69,7 @@ TEST(LaceyIndex, ACheckerboardAtTheVoxelSizeIsSegregatedAndAtHalfOfItMixed) {
   EXPECT_GT(*fine.index, 0.98);
   // With every voxel whole (a cube of eight voxels near the axis of a wide drum, whose box
   // starts at x, z = -10 m: voxel faces at 0, 0.05, 0.1) S^2 is exactly 0: M = 1 / (1 - 1/N).
-  MixingChamber wide = drum();
+  auto wide = drum();
   wide.radius_m = 10.0;
   std::vector<MixingGrain> box;
   for (double x = 0.0025; x < 0.1; x += 0.005)

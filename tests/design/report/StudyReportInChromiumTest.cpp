@@ -5,14 +5,13 @@
 // means something. Skipped, saying why, only where Chromium is not installed or cannot start.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../../support/SmallCases.h"
 #include "design/StudyRunner.h"
 
 using namespace plowshare::design;
@@ -20,13 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 fs::path chromium_path() {
   if (const char* p = std::getenv("PLOWSHARE_CHROMIUM")) return p;
@@ -71,7 +63,7 @@ std::string unescape_text(std::string s) {
 // Loads `html` plus the check script (a copy beside it) in headless Chromium.
 BrowserCheck check_in_chromium(const fs::path& html, const std::string& spoil = "") {
   BrowserCheck c;
-  std::string page = read_file(html);
+  std::string page = plowshare::test::file_text(html);
   const auto body_end = page.rfind("</body>");
   if (body_end == std::string::npos) {
     c.why_not = html.string() + " has no </body>";
@@ -86,7 +78,7 @@ BrowserCheck check_in_chromium(const fs::path& html, const std::string& spoil = 
                               (dir / "chromium-profile").string() + "' --enable-logging=stderr --v=0 --dump-dom 'file://" +
                               fs::absolute(copy).string() + "' > '" + dom.string() + "' 2> '" + log.string() + "'";
   const int status = std::system(command.c_str());
-  const std::string dumped = read_file(dom), logged = read_file(log);
+  const std::string dumped = plowshare::test::file_text(dom), logged = plowshare::test::file_text(log);
   const std::string tag = "<pre id=\"plowshare-check\">";
   const auto at = dumped.find(tag);
   if (status != 0 || at == std::string::npos) {
@@ -102,39 +94,16 @@ BrowserCheck check_in_chromium(const fs::path& html, const std::string& spoil = 
   return c;
 }
 
-constexpr const char* kSmallStudy = R"(
-[study]
-name = "browser"
-output_folder = "results"
-threads = 1
-[material]
-library = "baking_soda"
-[cell]
-shaft_acceleration_rad_s2 = 188.5
-[fidelity]
-particle_radius_m = 0.02
-duration_s = 0.65
-revolutions_averaged = 1
-output_interval_s = 0.002
-snapshot_interval_s = 0.02
-[[design]]
-preset = "original"
-[[design]]
-preset = "variant1"
-[[design]]
-name = "swept-40"
-preset = "variant2"
-set = { sweep_angle_deg = 40.0 }
-)";
+const std::string kSmallStudy = plowshare::test::small_study_toml(
+    "browser", "[[design]]\npreset = \"original\"\n[[design]]\npreset = \"variant1\"\n[[design]]\n"
+               "name = \"swept-40\"\npreset = \"variant2\"\nset = { sweep_angle_deg = 40.0 }\n");
 
 }  // namespace
 
 TEST(StudyReportInChromium, ASmallStudysReportRendersWithEveryDesignAndNoConsoleMessage) {
   if (!fs::exists(chromium_path()))
     GTEST_SKIP() << "Chromium is not installed at " << chromium_path() << " (bash scripts/setup.sh installs it)";
-  const fs::path dir = fs::temp_directory_path() / ("plowshare-report-in-chromium-" + std::to_string(getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = plowshare::test::fresh_folder("plowshare-report-in-chromium");
   std::ofstream(dir / "study.toml") << kSmallStudy;
   std::ostringstream out, err;
   ASSERT_EQ(run_study(dir / "study.toml", {}, out, err), 0) << err.str() << out.str();

@@ -3,8 +3,6 @@
 // study's are each said, not a crash.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <hdf5.h>
 
 #include <cmath>
@@ -14,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../../support/SmallCases.h"
 #include "dem/Hdf5Tables.h"
 #include "design/StudyReportFile.h"
 #include "design/report/StudyReportHtml.h"
@@ -25,17 +24,9 @@ using nlohmann::json;
 namespace {
 
 fs::path empty_folder(const char* name) {
-  const fs::path dir = fs::temp_directory_path() / (std::string(name) + "-" + std::to_string(getpid()));
-  fs::remove_all(dir);
+  const fs::path dir = plowshare::test::fresh_folder(name);
   fs::create_directories(dir / "runs");
   return dir;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::size_t count_of(const std::string& text, const std::string& what) {
@@ -126,7 +117,7 @@ fs::path study_folder(const char* name) {
 TEST(StudyReport, EveryDesignHasItsRowAndFiguresInRankingOrder) {
   const fs::path dir = study_folder("plowshare-report-synthetic");
   ASSERT_FALSE(write_study_report(dir));
-  const std::string html = read_file(dir / "report.html");
+  const std::string html = plowshare::test::file_text(dir / "report.html");
   // Rows in ranking order, the design without results last, with why.
   const auto wide = html.find("<tr data-design=\"wide\">"), narrow = html.find("<tr data-design=\"narrow\">"),
              later = html.find("<tr data-design=\"later\">");
@@ -158,7 +149,7 @@ TEST(StudyReport, AMissingRunFileIsSaidInItsSection) {
   const fs::path dir = study_folder("plowshare-report-missing-run");
   fs::remove(dir / "runs" / "narrow.h5");
   ASSERT_FALSE(write_study_report(dir));
-  const std::string html = read_file(dir / "report.html");
+  const std::string html = plowshare::test::file_text(dir / "report.html");
   EXPECT_NE(html.find("narrow.h5 is missing"), std::string::npos);
   EXPECT_EQ(count_of(html, "<table class=\"revolutions\">"), 1u);
 }

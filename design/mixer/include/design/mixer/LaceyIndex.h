@@ -12,10 +12,15 @@
 #include <optional>
 #include <vector>
 
-#include "design/mixer/MixingChamber.h"
+#include "dem/Region.h"
 #include "dem/Vec3.h"
 
 namespace plowshare::design::mixer {
+
+// The mixing chamber: the drum's cylinder. Grains outside it (in the hopper, in its neck)
+// belong to the batch but not to the chamber.
+dem::Region mixing_chamber(const dem::Vec3& axis_start_m, const dem::Vec3& axis_direction, double radius_m,
+                           double length_m);
 
 struct MixingGrain {
   dem::Vec3 centre_m;
@@ -38,13 +43,13 @@ struct LaceyResult {
 
 // Throws std::invalid_argument for a voxel size that is not positive, a grain of non-positive
 // or non-finite volume or position, or a batch without both components (S_0^2 = 0).
-LaceyResult lacey_index(const std::vector<MixingGrain>& grains, const MixingChamber& chamber, double voxel_size_m);
+LaceyResult lacey_index(const std::vector<MixingGrain>& grains, const dem::Region& chamber, double voxel_size_m);
 
 // The index of the same positions with the chamber's grains shuffled among them (each position
 // takes another grain's volume and component, a Fisher-Yates shuffle seeded by `seed`; the
 // chamber's composition and phi_m are kept): what chance alone gives at this voxel size and
 // number of grains, the level a measured index is to be read against.
-LaceyResult shuffled_lacey_floor(std::vector<MixingGrain> grains, const MixingChamber& chamber, double voxel_size_m,
+LaceyResult shuffled_lacey_floor(std::vector<MixingGrain> grains, const dem::Region& chamber, double voxel_size_m,
                                  std::uint64_t seed);
 
 }  // namespace plowshare::design::mixer
