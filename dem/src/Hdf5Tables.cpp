@@ -149,7 +149,8 @@ Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string
   const std::size_t count = std::size_t(points);
   const Hdf5Id type(H5Dget_type(ds.get()), H5Tclose);
   herr_t status = 0;
-  if (H5Tget_class(type.get()) == H5T_INTEGER) {
+  // Unsigned integers (indices) into `index`; signed ones (a body's -1) keep their sign in `real`.
+  if (H5Tget_class(type.get()) == H5T_INTEGER && H5Tget_sign(type.get()) == H5T_SGN_NONE) {
     d.index.resize(count);
     if (count) status = H5Dread(ds.get(), H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, d.index.data());
   } else {
@@ -158,6 +159,25 @@ Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string
   }
   if (status < 0) return R::failure(path + ": cannot read dataset '" + dataset + "'");
   return d;
+}
+
+std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
+                                                 const std::string& attribute) {
+  const QuietHdf5Errors quiet;
+  const Hdf5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!file.ok()) return std::nullopt;
+  if (object != "/" && H5Lexists(file.get(), object.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
+  const Hdf5Id o(H5Oopen(file.get(), object.c_str(), H5P_DEFAULT), H5Oclose);
+  if (!o.ok() || H5Aexists(o.get(), attribute.c_str()) <= 0) return std::nullopt;
+  const Hdf5Id attr(H5Aopen(o.get(), attribute.c_str(), H5P_DEFAULT), H5Aclose);
+  const Hdf5Id type(H5Aget_type(attr.get()), H5Tclose);
+  const Hdf5Id space(H5Aget_space(attr.get()), H5Sclose);
+  if (!attr.ok() || !type.ok() || (H5Tget_class(type.get()) != H5T_FLOAT && H5Tget_class(type.get()) != H5T_INTEGER) ||
+      H5Sget_simple_extent_npoints(space.get()) != 1)
+    return std::nullopt;
+  double value = 0.0;
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) return std::nullopt;
+  return value;
 }
 
 bool hdf5_has_dataset(const std::string& path, const std::string& dataset) {

@@ -26,10 +26,15 @@ ErrorText append_hdf5_group(const std::string& path, const std::string& group,
                             const std::vector<Hdf5Dataset>& datasets,
                             const std::vector<std::pair<std::string, std::string>>& attributes = {});
 
-// One dataset of a closed file: integer datasets into `index`, every other into `real`; rows
+// One dataset of a closed file: unsigned integer datasets into `index`, every other (signed
+// integers too) into `real`; rows
 // of two-dimensional datasets in `columns`; the "unit" attribute when there is one. Fails,
 // naming the file and the dataset, when either is missing or unreadable.
 Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string& dataset);
+
+// A numeric scalar attribute of a group or dataset; nothing when it is missing or not a number.
+std::optional<double> read_hdf5_number_attribute(const std::string& path, const std::string& object,
+                                                 const std::string& attribute);
 
 // Whether the file opens and holds that dataset (nothing is read).
 bool hdf5_has_dataset(const std::string& path, const std::string& dataset);
