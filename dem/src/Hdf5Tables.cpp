@@ -119,6 +119,19 @@ std::optional<std::string> string_attribute(hid_t object, const std::string& nam
   return value;
 }
 
+std::optional<double> number_attribute(hid_t object, const std::string& name) {
+  if (H5Aexists(object, name.c_str()) <= 0) return std::nullopt;
+  const Hdf5Id attr(H5Aopen(object, name.c_str(), H5P_DEFAULT), H5Aclose);
+  if (!attr.ok()) return std::nullopt;
+  const Hdf5Id type(H5Aget_type(attr.get()), H5Tclose);
+  const Hdf5Id space(H5Aget_space(attr.get()), H5Sclose);
+  const H5T_class_t kind = H5Tget_class(type.get());
+  if ((kind != H5T_FLOAT && kind != H5T_INTEGER) || H5Sget_simple_extent_npoints(space.get()) != 1) return std::nullopt;
+  double value = 0.0;
+  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) return std::nullopt;
+  return value;
+}
+
 }  // namespace
 
 Result<Hdf5Dataset> read_hdf5_dataset(const std::string& path, const std::string& dataset) {
@@ -168,16 +181,8 @@ std::optional<double> read_hdf5_number_attribute(const std::string& path, const 
   if (!file.ok()) return std::nullopt;
   if (object != "/" && H5Lexists(file.get(), object.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
   const Hdf5Id o(H5Oopen(file.get(), object.c_str(), H5P_DEFAULT), H5Oclose);
-  if (!o.ok() || H5Aexists(o.get(), attribute.c_str()) <= 0) return std::nullopt;
-  const Hdf5Id attr(H5Aopen(o.get(), attribute.c_str(), H5P_DEFAULT), H5Aclose);
-  const Hdf5Id type(H5Aget_type(attr.get()), H5Tclose);
-  const Hdf5Id space(H5Aget_space(attr.get()), H5Sclose);
-  if (!attr.ok() || !type.ok() || (H5Tget_class(type.get()) != H5T_FLOAT && H5Tget_class(type.get()) != H5T_INTEGER) ||
-      H5Sget_simple_extent_npoints(space.get()) != 1)
-    return std::nullopt;
-  double value = 0.0;
-  if (H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) return std::nullopt;
-  return value;
+  if (!o.ok()) return std::nullopt;
+  return number_attribute(o.get(), attribute);
 }
 
 bool hdf5_has_dataset(const std::string& path, const std::string& dataset) {
@@ -186,17 +191,6 @@ bool hdf5_has_dataset(const std::string& path, const std::string& dataset) {
   if (!file.ok() || H5Lexists(file.get(), dataset.c_str(), H5P_DEFAULT) <= 0) return false;
   const Hdf5Id ds(H5Dopen2(file.get(), dataset.c_str(), H5P_DEFAULT), H5Dclose);
   return ds.ok();
-}
-
-std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
-                                                      const std::string& attribute) {
-  const QuietHdf5Errors quiet;
-  const Hdf5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) return std::nullopt;
-  if (object != "/" && H5Lexists(file.get(), object.c_str(), H5P_DEFAULT) <= 0) return std::nullopt;
-  const Hdf5Id o(H5Oopen(file.get(), object.c_str(), H5P_DEFAULT), H5Oclose);
-  if (!o.ok()) return std::nullopt;
-  return string_attribute(o.get(), attribute);
 }
 
 }  // namespace plowshare::dem

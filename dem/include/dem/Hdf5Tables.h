@@ -39,8 +39,4 @@ std::optional<double> read_hdf5_number_attribute(const std::string& path, const 
 // Whether the file opens and holds that dataset (nothing is read).
 bool hdf5_has_dataset(const std::string& path, const std::string& dataset);
 
-// A string attribute of a group or dataset; nothing when it is missing or not a string.
-std::optional<std::string> read_hdf5_string_attribute(const std::string& path, const std::string& object,
-                                                      const std::string& attribute);
-
 }  // namespace plowshare::dem
