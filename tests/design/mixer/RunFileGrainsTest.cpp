@@ -1,6 +1,7 @@
-// A run file's snapshots read back as the Lacey index's grains: free spheres with their own
+// A run file's snapshots read back as the Lacey index's grains (free spheres with their own
 // volume, clumps once each at their centre of mass with their template's solid volume, the
-// components by material; and the index of the grains read equals that of the grains written.
+// components by material; the index of the grains read equals that of the grains written),
+// and the index over a run written into its file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,8 @@
 #include "dem/Hdf5Output.h"
 #include "dem/RunController.h"
 #include "dem/Simulation.h"
+#include "dem/Hdf5Tables.h"
+#include "design/mixer/LaceySeries.h"
 #include "design/mixer/RunFileGrains.h"
 
 using namespace plowshare;
@@ -35,11 +38,9 @@ dem::ParticleSpec sphere(dem::Vec3 x, double r, unsigned mat) {
   return p;
 }
 
-}  // namespace
-
-TEST(RunFileGrains, SpheresAndClumpsComeBackAsGrainsOfTheirComponent) {
-  const auto dir = test::fresh_folder("plowshare-run-file-grains");
-  const std::string path = (dir / "mix.h5").string();
+// Three soda spheres and two corn-starch clumps in a line, run for 2 ms without gravity, one
+// state written every `every_s`.
+dem::SimulationSettings mixed_settings() {
   dem::SimulationSettings s;
   s.materials = {material("soda", 2200.0), material("starch", 1450.0)};
   s.clump_templates = {dem::corn_starch_clump(3e-3).value()};
@@ -52,15 +53,26 @@ TEST(RunFileGrains, SpheresAndClumpsComeBackAsGrainsOfTheirComponent) {
   for (double x : {-0.02, -0.04, -0.06}) s.particles.push_back(sphere({x, 0.05, 0.05}, 2e-3, 0));
   s.gravity_m_s2 = {0, 0, 0};
   s.time_step_s = 1e-5;
-  auto created = dem::Simulation::create(s);
-  ASSERT_TRUE(created) << created.error();
-  dem::Simulation sim = std::move(created).value();
+  return s;
+}
+
+void write_mixed_run(const std::string& path, double every_s) {
+  dem::Simulation sim = std::move(dem::Simulation::create(mixed_settings())).value();
   auto out = dem::Hdf5Output::create({path, 4});
   ASSERT_TRUE(out) << out.error();
-  auto run = dem::RunController::create({0.002, 0.001, 0.001, 0.0, ""}).value();
+  auto run = dem::RunController::create({0.002, every_s, every_s, 0.0, ""}).value();
   run.add_observer(out.value().get());
   ASSERT_FALSE(run.run(sim));
   ASSERT_FALSE(out.value()->close());
+}
+
+}  // namespace
+
+TEST(RunFileGrains, SpheresAndClumpsComeBackAsGrainsOfTheirComponent) {
+  const auto dir = test::fresh_folder("plowshare-run-file-grains");
+  const std::string path = (dir / "mix.h5").string();
+  const dem::SimulationSettings s = mixed_settings();
+  write_mixed_run(path, 0.001);
 
   auto read = read_grain_snapshots(path, {1});
   ASSERT_TRUE(read) << read.error();
@@ -93,17 +105,53 @@ TEST(RunFileGrains, SpheresAndClumpsComeBackAsGrainsOfTheirComponent) {
 
   // A cadence that misses the end: the final state comes last.
   const std::string odd = (dir / "odd.h5").string();
-  dem::Simulation again = std::move(dem::Simulation::create(s)).value();
-  auto odd_out = dem::Hdf5Output::create({odd, 4});
-  ASSERT_TRUE(odd_out);
-  auto odd_run = dem::RunController::create({0.002, 0.0015, 0.0015, 0.0, ""}).value();
-  odd_run.add_observer(odd_out.value().get());
-  ASSERT_FALSE(odd_run.run(again));
-  ASSERT_FALSE(odd_out.value()->close());
+  write_mixed_run(odd, 0.0015);
   auto odd_read = read_grain_snapshots(odd, {1});
   ASSERT_TRUE(odd_read) << odd_read.error();
   EXPECT_NEAR(odd_read->back().time_s, 0.002, 1e-12);
   EXPECT_EQ(odd_read->back().grains.size(), 5u);
 
   EXPECT_FALSE(read_grain_snapshots((dir / "missing.h5").string(), {1}));
+}
+
+TEST(LaceySeries, EachSnapshotsIndexGoesIntoTheRunFileAtEveryVoxelSize) {
+  const auto dir = test::fresh_folder("plowshare-lacey-series");
+  const std::string path = (dir / "mix.h5").string();
+  write_mixed_run(path, 0.0005);
+  const auto chamber = mixing_chamber({0, 0, 0.05}, {0, 1, 0}, 0.1, 0.1);
+  auto series = append_lacey_series(path, chamber, {1}, {0.05, 0.025});
+  ASSERT_TRUE(series) << series.error();
+  ASSERT_EQ(series->size(), 2u);
+  auto grains = read_grain_snapshots(path, {1});
+  ASSERT_TRUE(grains);
+  for (const auto& run : series.value()) {
+    const std::string g = run.voxel_size_m == 0.05 ? "/metrics/lacey/50mm" : "/metrics/lacey/25mm";
+    const auto index = dem::read_hdf5_dataset(path, g + "/index");
+    const auto time = dem::read_hdf5_dataset(path, g + "/time_s");
+    ASSERT_TRUE(index && time) << g;
+    ASSERT_EQ(index->real.size(), grains->size()) << g;
+    for (std::size_t k = 0; k < grains->size(); ++k) {
+      const LaceyResult direct = lacey_index(grains.value()[k].grains, chamber, run.voxel_size_m);
+      EXPECT_DOUBLE_EQ(index->real[k], *direct.index) << g << " row " << k;
+      EXPECT_DOUBLE_EQ(time->real[k], grains.value()[k].time_s);
+    }
+  }
+  // The same group again is refused, naming the file: a run's metrics are written once.
+  auto again = append_lacey_series(path, chamber, {1}, {0.05});
+  ASSERT_FALSE(again);
+  EXPECT_NE(again.error().find("mix.h5"), std::string::npos) << again.error();
+}
+
+TEST(LaceySeries, TheTimeToALevelIsWhenTheIndexStaysAtOrAboveIt) {
+  LaceySeries s;
+  const double times[] = {0.0, 1.0, 2.0, 3.0, 4.0}, values[] = {0.5, 0.96, 0.94, 0.97, 0.98};
+  for (int k = 0; k < 5; ++k) {
+    LaceySample sample;
+    sample.time_s = times[k];
+    sample.result.index = values[k];
+    s.samples.push_back(sample);
+  }
+  EXPECT_EQ(time_to_reach(s, 0.95), std::optional<double>(3.0));  // not 1.0: it fell back below
+  EXPECT_EQ(time_to_reach(s, 0.97), std::optional<double>(3.0));
+  EXPECT_FALSE(time_to_reach(s, 0.99));
 }
