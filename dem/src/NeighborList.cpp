@@ -7,16 +7,6 @@
 
 namespace plowshare::dem {
 
-namespace {
-
-// Positions beyond 1e300 m (finite, but their differences can overflow) and non-finite ones
-// are off the grid.
-bool on_grid(const Vec3& x) {
-  constexpr double kFarthest_m = 1e300;
-  return std::fabs(x.x) <= kFarthest_m && std::fabs(x.y) <= kFarthest_m && std::fabs(x.z) <= kFarthest_m;
-}
-
-}  // namespace
 
 void NeighborList::rebuild(ParticleStore& p, double skin_m, int threads,
                            std::vector<std::uint32_t>& order) {

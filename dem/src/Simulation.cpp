@@ -581,11 +581,14 @@ ErrorText Simulation::non_finite_state() const {
   const ParticleStore& p = particles_;
   auto finite = [](const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); };
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const char* what = !finite(p.position[i]) ? "position" : !finite(p.velocity[i]) ? "velocity"
-                       : !finite(p.omega[i])  ? "angular velocity" : nullptr;
+    const char* what = !finite(p.position[i])                ? "a non-finite position"
+                       : !NeighborList::on_grid(p.position[i]) ? "a position beyond 1e300 m"
+                       : !finite(p.velocity[i])                ? "a non-finite velocity"
+                       : !finite(p.omega[i])                   ? "a non-finite angular velocity"
+                                                               : nullptr;
     if (!what) continue;
     std::ostringstream s;
-    s << "step " << step_count_ << " (t = " << time_s() << " s): particle " << p.id[i] << " has a non-finite " << what
+    s << "step " << step_count_ << " (t = " << time_s() << " s): particle " << p.id[i] << " has " << what
       << "; the run cannot go on. Likely causes: a time step too large for the stiffest contact (time_step_s = "
       << dt_s_ << " s), or a value out of its physical range (gravity, density, radius, Young's modulus, speed)";
     return s.str();

@@ -104,9 +104,7 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     std::cerr << "design-study: out of memory (a study or scenario larger than this machine holds: fewer or "
                  "larger grains)\n";
-  } catch (const std::filesystem::filesystem_error& e) {
-    std::cerr << "design-study: " << e.what() << '\n';
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // filesystem errors too: their text names the paths
     std::cerr << "design-study: " << e.what() << '\n';
   }
   return 1;

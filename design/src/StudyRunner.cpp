@@ -132,12 +132,17 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
               : ", sphere pairs in " + std::string(dem::law_precision_name(study.fidelity.law_precision)))
       << " -> " << dir.string() << '\n';
 
-  for (const fs::path& folder : {dir, dir / "designs"}) {
-    if (const auto problem = prepare_output_folder(folder)) {
-      err << "design-study: " << *problem << '\n';
-      return 2;
+  // Each folder a stage writes into, made and checked before the stage runs.
+  auto folders_ready = [&](std::initializer_list<fs::path> folders) {
+    for (const fs::path& folder : folders) {
+      if (const auto problem = prepare_output_folder(folder)) {
+        err << "design-study: " << *problem << '\n';
+        return false;
+      }
     }
-  }
+    return true;
+  };
+  if (!folders_ready({dir, dir / "designs"})) return 2;
   std::string lock_refusal;
   const auto lock = OutputLock::acquire(dir / ".lock", lock_refusal);
   if (!lock) {
@@ -258,12 +263,7 @@ int run_study(const fs::path& study_path, const StudyRunOptions& options, std::o
   // Stage 2: one cell run per design, reused when its inputs are unchanged.
   const fs::path runs = dir / "runs";
   const fs::path inflight = runs / ".inflight";
-  for (const fs::path& folder : {runs, inflight}) {
-    if (const auto problem = prepare_output_folder(folder)) {
-      err << "design-study: " << *problem << '\n';
-      return 2;
-    }
-  }
+  if (!folders_ready({runs, inflight})) return 2;
   // The run in flight when a study was interrupted is continued from its checkpoint (when its
   // inputs are unchanged); whatever else the folder holds is cleared once the runs are done.
   // Every file a design's run can leave in flight: its run files, checkpoint and record.

@@ -53,6 +53,17 @@ TEST(NonFiniteState, TheNeighbourListOfABlownUpStateIsBuiltAndTheRunStopsNamingT
   EXPECT_LE(sim.step_count(), 10u + 64u);
 }
 
+TEST(NonFiniteState, APositionOffTheNeighbourGridIsAsFatalAsANonFiniteOne) {
+  auto created = Simulation::create(two_spheres());
+  ASSERT_TRUE(created);
+  Simulation sim = std::move(created).value();
+  sim.mutable_particles().position[1].y = 1e301;  // finite, but beyond what the grid takes
+  sim.rebuild_now();
+  const auto fault = sim.non_finite_state();
+  ASSERT_TRUE(fault);
+  EXPECT_NE(fault->find("a position beyond 1e300 m"), std::string::npos) << *fault;
+}
+
 TEST(NonFiniteState, ANaNVelocityIsFoundWithinOneCheckInterval) {
   auto created = Simulation::create(two_spheres());
   ASSERT_TRUE(created);

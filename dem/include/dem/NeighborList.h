@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include <cstdint>
 #include <vector>
 
@@ -12,6 +14,14 @@ namespace plowshare::dem {
 // j > i: a thread owning a range of i writes below its range only to itself.
 class NeighborList {
  public:
+  // Whether a position can be placed on the grid: finite and within 1e300 m on each axis (the
+  // differences of farther ones can overflow). A particle off the grid is kept out of the grid's
+  // extent and meets nobody; a run with one cannot go on (Simulation::non_finite_state).
+  static bool on_grid(const Vec3& x) {
+    constexpr double kFarthest_m = 1e300;
+    return std::fabs(x.x) <= kFarthest_m && std::fabs(x.y) <= kFarthest_m && std::fabs(x.z) <= kFarthest_m;
+  }
+
   // Sorts `particles` by cell (stable, so equal input gives equal order) and builds the list of
   // pairs closer than r_i + r_j + skin. `order` receives new-to-old indices.
   void rebuild(ParticleStore& particles, double skin_m, int threads,

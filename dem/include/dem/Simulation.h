@@ -149,7 +149,8 @@ class Simulation {
   const EnergyLedger& energy_ledger() const { return energy_ledger_; }
   void restore_energy_ledger(const EnergyLedger& ledger) { energy_ledger_ = ledger; }
   std::size_t memory_bytes() const;
-  // The first particle (by index) whose position, velocity or spin is not finite, as a sentence
+  // The first particle (by index) whose position, velocity or spin is not finite, or whose
+  // position is off the neighbour grid (NeighborList::on_grid), as a sentence
   // naming the step, the time, the particle's id and the likely causes; nothing while the state
   // is finite. A run that blew up cannot go on: RunController stops it with this.
   ErrorText non_finite_state() const;

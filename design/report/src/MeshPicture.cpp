@@ -42,6 +42,17 @@ void scale_rgb(double f, double out[3]) {
 
 }  // namespace
 
+std::vector<double> triangle_areas_m2(const std::vector<Point3>& vertices,
+                                      const std::vector<std::array<std::uint32_t, 3>>& triangles) {
+  std::vector<double> areas;
+  areas.reserve(triangles.size());
+  for (const auto& t : triangles) {
+    const Point3 n = cross(minus(vertices[t[1]], vertices[t[0]]), minus(vertices[t[2]], vertices[t[0]]));
+    areas.push_back(0.5 * std::sqrt(dot(n, n)));
+  }
+  return areas;
+}
+
 std::string scale_colour(double f) {
   double c[3];
   scale_rgb(f, c);

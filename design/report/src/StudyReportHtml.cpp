@@ -28,26 +28,23 @@ std::string anchor(const DesignReport& d) {
 
 struct MetricColumn {
   const char* key;
-  const char* header;
+  const char* label;
+  const char* unit;
 };
 
 // The ranking table's columns: the paper's Table 3 metrics, definitions in docs/metrics.md.
 constexpr MetricColumn kRankingColumns[] = {
-    {"moment_max_nm", "moment max<br>N m"},
-    {"lateral_force_at_bottom_n", "lateral force at bottom<br>N"},
-    {"force_per_moment_at_bottom_1_m", "lateral force / moment at bottom<br>1/m"},
-    {"moment_at_bottom_nm", "moment at bottom<br>N m"},
-    {"moment_per_area_n_m", "moment / area<br>N m/m\u00b2"},
-    {"moment_per_width_n", "moment / width<br>N m/m"},
+    {"moment_max_nm", "moment max", "N m"},
+    {"lateral_force_at_bottom_n", "lateral force at bottom", "N"},
+    {"force_per_moment_at_bottom_1_m", "lateral force / moment at bottom", "1/m"},
+    {"moment_at_bottom_nm", "moment at bottom", "N m"},
+    {"moment_per_area_n_m", "moment / area", "N m/m\u00b2"},
+    {"moment_per_width_n", "moment / width", "N m/m"},
 };
 
 std::string metric_label(const std::string& key) {
   for (const auto& c : kRankingColumns)
-    if (key == c.key) {
-      std::string h = c.header;
-      const auto br = h.find("<br>");
-      return h.substr(0, br) + " (" + h.substr(br + 4) + ")";
-    }
+    if (key == c.key) return std::string(c.label) + " (" + c.unit + ")";
   return key;
 }
 
@@ -71,7 +68,7 @@ void ranking_section(std::ostringstream& h, const StudyReportData& s) {
   h << "; rank 1 is the front. Within a rank, sorted by " << escape_xml(metric_label(s.sort_by))
     << ". Values are means over the revolutions after the ramp \u00b1 their standard deviation.</p>\n";
   h << "<table class=\"ranking\"><thead><tr><th>rank</th><th>design</th><th>promoted</th>";
-  for (const auto& c : kRankingColumns) h << "<th>" << c.header << "</th>";
+  for (const auto& c : kRankingColumns) h << "<th>" << c.label << "<br>" << c.unit << "</th>";
   h << "<th>axial displacement per pass<br>mm</th></tr></thead><tbody>\n";
   for (const auto& d : s.designs) {
     h << "<tr data-design=\"" << escape_xml(d.name) << "\"><td>" << (d.pareto_rank ? std::to_string(*d.pareto_rank) : "-")
@@ -131,16 +128,22 @@ LineChart angle_chart(const std::string& title, const std::string& y_label) {
   return c;
 }
 
-RevolutionCurves curves_of(const DesignReport& d, const std::vector<double>& value) {
-  return revolution_curves(d.time_s, d.shaft_angle_rad, value, d.revolution_windows);
+// A design's loads over its revolutions, found once for the comparison and its own section.
+struct DesignCurves {
+  RevolutionCurves moment, lateral;
+};
+
+DesignCurves curves_of(const DesignReport& d) {
+  return {revolution_curves(d.time_s, d.shaft_angle_rad, d.moment_nm, d.revolution_windows),
+          revolution_curves(d.time_s, d.shaft_angle_rad, d.lateral_force_n, d.revolution_windows)};
 }
 
-void comparison_section(std::ostringstream& h, const StudyReportData& s) {
+void comparison_section(std::ostringstream& h, const StudyReportData& s, const std::vector<DesignCurves>& curves) {
   LineChart moment = angle_chart("Moment over a revolution, mean of each design", "moment (N m)");
   LineChart lateral = angle_chart("Lateral force over a revolution, mean of each design", "lateral force (N)");
   for (std::size_t k = 0; k < s.designs.size(); ++k) {
     const auto& d = s.designs[k];
-    const RevolutionCurves m = curves_of(d, d.moment_nm), l = curves_of(d, d.lateral_force_n);
+    const RevolutionCurves &m = curves[k].moment, &l = curves[k].lateral;
     if (m.revolutions.empty()) continue;
     moment.series.push_back({d.name, m.mean.angle_deg, m.mean.value, colour_of(d.study_index), 2.0});
     lateral.series.push_back({d.name, l.mean.angle_deg, l.mean.value, colour_of(d.study_index), 2.0});
@@ -158,7 +161,7 @@ std::string revolution_header(const std::string& column) {
   return metric_label(column);
 }
 
-void design_section(std::ostringstream& h, const DesignReport& d, const std::string& colour) {
+void design_section(std::ostringstream& h, const DesignReport& d, const DesignCurves& curves, const std::string& colour) {
   h << "<section class=\"design\" id=\"" << anchor(d) << "\" data-design=\"" << escape_xml(d.name) << "\">\n<h2>"
     << escape_xml(d.name) << (d.promoted ? " <span class=\"badge\">promoted</span>" : "") << "</h2>\n";
   table_rows(h, d.facts);
@@ -166,7 +169,7 @@ void design_section(std::ostringstream& h, const DesignReport& d, const std::str
     h << "<p class=\"note\">" << escape_xml(d.status) << "</p></section>\n";
     return;
   }
-  const RevolutionCurves m = curves_of(d, d.moment_nm), l = curves_of(d, d.lateral_force_n);
+  const RevolutionCurves &m = curves.moment, &l = curves.lateral;
   if (!m.revolutions.empty()) {
     LineChart moment = angle_chart("Moment over a revolution", "moment (N m)");
     LineChart lateral = angle_chart("Lateral force over a revolution", "lateral force (N)");
@@ -197,15 +200,9 @@ void design_section(std::ostringstream& h, const DesignReport& d, const std::str
     p.value_label = "Pa";
     p.vertices = d.blade_vertices_m;
     p.triangles = d.blade_triangles;
-    for (std::size_t t = 0; t < p.triangles.size(); ++t) {
-      const auto& a = p.vertices[p.triangles[t][0]];
-      const auto& b = p.vertices[p.triangles[t][1]];
-      const auto& c = p.vertices[p.triangles[t][2]];
-      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-      const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-      const double area = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      p.values.push_back(area > 0.0 ? d.triangle_force_n[t] / area : 0.0);
-    }
+    const std::vector<double> areas = triangle_areas_m2(p.vertices, p.triangles);
+    for (std::size_t t = 0; t < p.triangles.size(); ++t)
+      p.values.push_back(areas[t] > 0.0 ? d.triangle_force_n[t] / areas[t] : 0.0);
     // Blade frame: rod along +x, shaft axis +y, moving towards -z; shown with the rod pointing
     // down, as at the bottom of the drum.
     p.views = {{"from ahead, as the powder meets it", {0.0, 1.0, 0.0}, {-1.0, 0.0, 0.0}},
@@ -254,8 +251,11 @@ std::string study_report_html(const StudyReportData& s) {
   h << "</section>\n";
   ranking_section(h, s);
   pareto_section(h, s);
-  comparison_section(h, s);
-  for (std::size_t k = 0; k < s.designs.size(); ++k) design_section(h, s.designs[k], colour_of(s.designs[k].study_index));
+  std::vector<DesignCurves> curves;
+  for (const auto& d : s.designs) curves.push_back(curves_of(d));
+  comparison_section(h, s, curves);
+  for (std::size_t k = 0; k < s.designs.size(); ++k)
+    design_section(h, s.designs[k], curves[k], colour_of(s.designs[k].study_index));
   h << "</body></html>\n";
   return h.str();
 }

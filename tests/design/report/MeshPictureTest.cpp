@@ -58,3 +58,10 @@ TEST(ReportMeshPicture, ATriangleOfAMissingVertexOrAMissingValueIsRefused) {
   p.triangles[3][1] = 8;
   EXPECT_THROW(mesh_picture_svg(p), std::invalid_argument);
 }
+
+TEST(ReportMeshPicture, TriangleAreasAreHalfTheirEdgesCrossProduct) {
+  const MeshPicture p = cube();
+  const auto areas = triangle_areas_m2(p.vertices, p.triangles);
+  ASSERT_EQ(areas.size(), 12u);
+  for (double a : areas) EXPECT_DOUBLE_EQ(a, 0.5);
+}

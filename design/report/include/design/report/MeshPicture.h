@@ -25,6 +25,10 @@ struct MeshPicture {
   double view_px = 260.0;
 };
 
+// Each triangle's area (triangles name vertices that exist).
+std::vector<double> triangle_areas_m2(const std::vector<Point3>& vertices,
+                                      const std::vector<std::array<std::uint32_t, 3>>& triangles);
+
 // Colour of a value at fraction f in [0, 1] of the scale (clamped), as "#rrggbb".
 std::string scale_colour(double f);
 
