@@ -145,8 +145,7 @@ int run_dem_scenario_file(const std::string& scenario_path, const std::string& o
   auto failed = dem::ErrorText(run.value().run(sim));
   // Closed before it is judged: a file that cannot be closed is not complete.
   auto closed = output.value()->close();
-  if (!failed && closed) failed = "output.file: " + *closed;
-  if (!failed && !output.value()->error().empty()) failed = "output.file: " + output.value()->error();
+  if (!failed && closed) failed = "output.file: " + *closed;  // close() returns any earlier write failure too
   output.value().reset();
   if (failed) {
     // What the run wrote is kept for a look, apart from any complete file of an earlier run.

@@ -16,6 +16,9 @@ dem::Result<std::vector<LaceySeries>> append_lacey_series(const std::string& h5_
   using R = dem::Result<std::vector<LaceySeries>>;
   auto snapshots = read_grain_snapshots(h5_path, reference_materials);
   if (!snapshots) return R::failure(snapshots.error());
+  // The voxel grid's origin is the chamber box's minimum corner, whatever the voxel size.
+  dem::Vec3 origin, far_corner;
+  chamber.bounds(origin, far_corner);
   std::vector<LaceySeries> all;
   for (double size : voxel_sizes_m) {
     LaceySeries series;
@@ -24,13 +27,11 @@ dem::Result<std::vector<LaceySeries>> append_lacey_series(const std::string& h5_
     const char* names[] = {"time_s", "index", "relative_standard_deviation", "shuffled_floor", "chamber_grains"};
     const char* units[] = {"s", "1", "1", "1", "1"};
     for (int k = 0; k < 5; ++k) columns[k].name = names[k], columns[k].unit = units[k];
-    dem::Vec3 origin;
     for (const auto& snap : snapshots.value()) {
       LaceySample sample;
       sample.time_s = snap.time_s;
       try {
         sample.result = lacey_index(snap.grains, chamber, size);
-        origin = sample.result.voxel_origin_m;
         if (sample.result.index)
           sample.shuffled_floor = shuffled_lacey_floor(snap.grains, chamber, size, shuffle_seed).index;
       } catch (const std::invalid_argument& e) {
